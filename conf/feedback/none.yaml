@@ -1,0 +1,2 @@
+# Open loop: no feedback
+name: none

@@ -1,0 +1,2 @@
+# No learning: the quadruped studies
+name: none

@@ -1,0 +1,29 @@
+"""Motor preprocessing θ = α o + β (paper eq. 3): CPG outputs to hip2 and knee targets.
+
+hip2 follows o1 and the knee follows o2 of the leg's CPG. Front (RF, LF) and hind (RH, LH)
+legs have their own gains and offsets; left and right share them, because the URDF's joint
+axes are chosen so that the same angle means the same motion on both sides.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from cpgexp.config import LEGS, QuadrupedConfig
+
+FRONT = np.array([leg.endswith("F") for leg in LEGS])
+
+
+class MotorMap:
+    def __init__(self, robot: QuadrupedConfig) -> None:
+        def per_leg(front: float, hind: float) -> np.ndarray:
+            return np.where(FRONT, front, hind)
+
+        self.gain = np.vstack((per_leg(robot.front_hip2_gain, robot.hind_hip2_gain),
+                               per_leg(robot.front_knee_gain, robot.hind_knee_gain)))
+        self.offset = np.vstack((per_leg(robot.front_hip2_offset, robot.hind_hip2_offset),
+                                 per_leg(robot.front_knee_offset, robot.hind_knee_offset)))
+
+    def __call__(self, outputs: np.ndarray) -> np.ndarray:
+        """Joint targets (2, K): row 0 hip2, row 1 knee, radians."""
+        return self.gain * outputs + self.offset

@@ -1,0 +1,177 @@
+"""PyBullet world with the Lilibot-like quadruped: the only place the quadruped meets pybullet.
+
+One control update = `physics_substeps` physics steps. Per update the world returns what a
+real robot's sensors would give: the GRF of each foot (normal contact force with the
+ground, averaged over the substeps because single-substep contact forces spike), and the
+measured torque and velocity of every joint.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pybullet
+import pybullet_data
+from pybullet_utils.bullet_client import BulletClient
+
+from cpgexp.config import LEGS, QuadrupedConfig, ScenarioConfig, SimConfig, resolve_path
+from cpgexp.robots import silenced_stdio
+
+GRAVITY = 9.81
+JOINTS_PER_LEG = ("hip1", "hip2", "knee")
+
+
+@dataclass
+class Observation:
+    grf: np.ndarray  # (4,) newtons, per leg in LEGS order
+    joint_torque: np.ndarray  # (12,) N·m, leg-major (hip1, hip2, knee)
+    joint_velocity: np.ndarray  # (12,) rad/s
+    base_position: np.ndarray  # (3,) m
+    base_rpy: np.ndarray  # (3,) rad
+
+
+class QuadrupedWorld:
+    def __init__(self, robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig,
+                 gui: bool = False) -> None:
+        urdf = resolve_path(robot.urdf)
+        if not urdf.is_file():
+            raise FileNotFoundError(f"robot.urdf: no such file: {urdf}")
+        self.robot_cfg, self.scenario, self.sim = robot, scenario, sim
+        with silenced_stdio():
+            self.client = BulletClient(connection_mode=pybullet.GUI if gui else pybullet.DIRECT)
+        c = self.client
+        c.setAdditionalSearchPath(pybullet_data.getDataPath())
+        c.setGravity(0, 0, -GRAVITY)
+        c.setPhysicsEngineParameter(fixedTimeStep=1.0 / (sim.control_hz * sim.physics_substeps),
+                                    numSolverIterations=sim.solver_iterations,
+                                    deterministicOverlappingPairs=1)
+        self.plane = c.loadURDF("plane.urdf")
+        c.changeDynamics(self.plane, -1, lateralFriction=robot.foot_friction)
+        self.body = c.loadURDF(str(urdf), [0, 0, 0.5], flags=pybullet.URDF_USE_INERTIA_FROM_FILE)
+        names = {c.getJointInfo(self.body, j)[1].decode(): j for j in range(c.getNumJoints(self.body))}
+        try:
+            self.joints = np.array([[names[f"{leg}_{j}"] for j in JOINTS_PER_LEG] for leg in LEGS])
+        except KeyError as missing:
+            raise ValueError(f"robot.urdf {urdf} lacks joint {missing}; needs "
+                             f"<leg>_<joint> for legs {LEGS} and joints {JOINTS_PER_LEG}") from None
+        self.joint_list = self.joints.ravel().tolist()
+        self.foot_links = self.joints[:, 2]  # the shank carries the foot sphere
+        for link in self.foot_links:
+            c.changeDynamics(self.body, int(link), lateralFriction=robot.foot_friction)
+        for joint in self.joint_list:  # the servo's no-load speed bounds every joint
+            c.changeDynamics(self.body, joint, maxJointVelocity=robot.max_speed_rad_s)
+        self.robot_mass = sum(c.getDynamicsInfo(self.body, j)[0] for j in [-1] + self.joint_list)
+        self.payload_mass = 0.0
+        self._hold = None
+        self._leg_of_link = np.full(c.getNumJoints(self.body) + 1, -1)
+        self._leg_of_link[self.foot_links + 1] = np.arange(len(LEGS))
+        self._locked = np.zeros((len(LEGS), 3), dtype=bool)
+        if scenario.locked_leg:
+            leg = LEGS.index(scenario.locked_leg)
+            self._locked[leg, 1:] = True  # hip2 and knee of that leg
+        if scenario.payload_kg > 0:
+            self._add_payload(scenario.payload_kg, scenario.payload_offset_x_m)
+
+    @property
+    def total_mass(self) -> float:
+        return self.robot_mass + self.payload_mass
+
+    def _add_payload(self, mass: float, offset_x: float) -> None:
+        c = self.client
+        size = np.array([0.08, 0.10, 0.03])
+        shape = c.createCollisionShape(pybullet.GEOM_BOX, halfExtents=(size / 2).tolist())
+        visual = c.createVisualShape(pybullet.GEOM_BOX, halfExtents=(size / 2).tolist(),
+                                     rgbaColor=[0.8, 0.3, 0.2, 1])
+        on_top = [offset_x, 0.0, 0.025 + size[2] / 2]
+        self.payload = c.createMultiBody(mass, shape, visual, basePosition=on_top)
+        c.createConstraint(self.body, -1, self.payload, -1, pybullet.JOINT_FIXED, [0, 0, 0],
+                           on_top, [0, 0, 0])
+        self.payload_mass = mass
+
+    def hold_in_air(self, height: float) -> None:
+        """Fix the body at `height` (legs free to move), as the paper's initialisation does."""
+        c = self.client
+        c.resetBasePositionAndOrientation(self.body, [0, 0, height], [0, 0, 0, 1])
+        if self.scenario.payload_kg > 0:
+            offset = [self.scenario.payload_offset_x_m, 0.0, height + 0.04]
+            c.resetBasePositionAndOrientation(self.payload, offset, [0, 0, 0, 1])
+        self._hold = c.createConstraint(self.body, -1, -1, -1, pybullet.JOINT_FIXED, [0, 0, 0],
+                                        [0, 0, 0], [0, 0, height])
+        c.changeConstraint(self._hold, maxForce=1e4)
+
+    def release(self) -> None:
+        if self._hold is not None:
+            self.client.removeConstraint(self._hold)
+            self._hold = None
+
+    def set_joint_positions(self, hip2_knee: np.ndarray) -> None:
+        """Teleport joints to a pose (2, K) with zero velocity: the start of a trial."""
+        targets = self._targets(hip2_knee)
+        for joint, angle in zip(self.joint_list, targets.ravel()):
+            self.client.resetJointState(self.body, joint, float(angle), 0.0)
+
+    def _targets(self, hip2_knee: np.ndarray) -> np.ndarray:
+        targets = np.empty((len(LEGS), 3))
+        targets[:, 0] = self.robot_cfg.hip1_rad
+        targets[:, 1:] = np.asarray(hip2_knee).T
+        return targets
+
+    def step(self, hip2_knee: np.ndarray, locked_pose: np.ndarray | None = None) -> Observation:
+        """Command position targets (2, K) for one control update and advance the physics.
+
+        Joints locked by the scenario keep `locked_pose` (2, K) with a stiff, strong motor.
+        """
+        c, robot = self.client, self.robot_cfg
+        targets = self._targets(hip2_knee)
+        forces = np.full(targets.shape, robot.max_torque_nm)
+        if locked_pose is not None and self._locked.any():
+            locked_targets = self._targets(locked_pose)
+            targets = np.where(self._locked, locked_targets, targets)
+            forces = np.where(self._locked, 100.0, forces)
+        c.setJointMotorControlArray(
+            self.body, self.joint_list, pybullet.POSITION_CONTROL,
+            targetPositions=targets.ravel().tolist(),
+            forces=forces.ravel().tolist(),
+            positionGains=[robot.position_gain] * len(self.joint_list),
+            velocityGains=[robot.velocity_gain] * len(self.joint_list),
+        )
+        grf = np.zeros(len(LEGS))
+        for _ in range(self.sim.physics_substeps):
+            c.stepSimulation()
+            grf += self._foot_forces()
+        grf /= self.sim.physics_substeps
+        states = c.getJointStates(self.body, self.joint_list)
+        position, orientation = c.getBasePositionAndOrientation(self.body)
+        return Observation(
+            grf=grf,
+            joint_torque=np.array([s[3] for s in states]),
+            joint_velocity=np.array([s[1] for s in states]),
+            base_position=np.array(position),
+            base_rpy=np.array(c.getEulerFromQuaternion(orientation)),
+        )
+
+    def _foot_forces(self) -> np.ndarray:
+        points = self.client.getContactPoints(bodyA=self.body, bodyB=self.plane)
+        if not points:
+            return np.zeros(len(LEGS))
+        contact = np.array([(p[3], p[9]) for p in points])
+        legs = self._leg_of_link[contact[:, 0].astype(int) + 1]
+        on_foot = legs >= 0
+        return np.bincount(legs[on_foot], weights=contact[on_foot, 1], minlength=len(LEGS))
+
+    def foot_depth(self, hip2_knee: np.ndarray) -> float:
+        """Depth of the lowest foot below the base origin in a pose (2, K), body level."""
+        c = self.client
+        position, orientation = c.getBasePositionAndOrientation(self.body)
+        saved = [c.getJointState(self.body, j)[:2] for j in self.joint_list]
+        self.set_joint_positions(hip2_knee)
+        lowest = min(c.getAABB(self.body, int(link))[0][2] for link in self.foot_links)
+        for joint, (q, qd) in zip(self.joint_list, saved):
+            c.resetJointState(self.body, joint, q, qd)
+        return position[2] - lowest
+
+    def close(self) -> None:
+        if self.client is not None:
+            self.client.disconnect()
+            self.client = None

@@ -1,0 +1,158 @@
+"""One quadruped trial: hold in the air, release, let the gait self-organise, measure.
+
+Control loop per update n (60 Hz): CPG outputs o(n) -> motor map -> world.step ->
+sensed GRF F(n) (+ scenario noise) -> feedback f(n) -> o(n+1) = tanh(W o(n) + b + f(n)).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from cpgexp import __version__
+from cpgexp.config import LEGS, ExperimentConfig
+from cpgexp.cpg.so2 import SO2Oscillators, limit_cycle_state, so2_weights
+from cpgexp.feedback import Feedback, NoFeedback
+from cpgexp.feedback.phase_modulation import PhaseModulation
+from cpgexp.feedback.phase_reset import PhaseReset
+from cpgexp.metrics import cost_of_transport, gait_metrics, mechanical_power
+from cpgexp.motor_map import MotorMap
+from cpgexp.robots.quadruped import GRAVITY, QuadrupedWorld
+from cpgexp.scenarios import GrfSensor
+
+
+@dataclass
+class Trace:
+    """Per-update time series of a whole trial (hold included); `release` indexes the drop."""
+
+    rate_hz: float
+    release: int
+    cpg_outputs: np.ndarray  # (T, 2, 4)
+    grf: np.ndarray  # (T, 4) sensed, noise included
+    joint_torque: np.ndarray  # (T, 12)
+    joint_velocity: np.ndarray  # (T, 12)
+    base_position: np.ndarray  # (T, 3)
+    base_rpy: np.ndarray  # (T, 3)
+
+    def save(self, path) -> None:
+        np.savez_compressed(path, legs=np.array(LEGS), **self.__dict__)
+
+
+def make_feedback(cfg: ExperimentConfig, body_weight_n: float) -> Feedback:
+    fb = cfg.feedback
+    if fb.name == "pm":
+        return PhaseModulation(fb.gain, body_weight_n)
+    if fb.name == "pr":
+        return PhaseReset(fb.threshold, body_weight_n, len(LEGS))
+    return NoFeedback()
+
+
+def feedback_param(cfg: ExperimentConfig) -> float:
+    return {"pm": getattr(cfg.feedback, "gain", None),
+            "pr": getattr(cfg.feedback, "threshold", None)}.get(cfg.feedback.name, float("nan"))
+
+
+def simulate(cfg: ExperimentConfig, gui: bool = False) -> tuple[Trace, dict]:
+    """Run one trial; returns its trace and the facts the metrics need."""
+    rng = np.random.default_rng(cfg.seed)
+    sim = cfg.sim
+    weights = so2_weights(cfg.cpg.mi, cfg.cpg.diagonal, cfg.cpg.base)
+    start = np.tile(limit_cycle_state(weights, cfg.cpg.bias)[:, None], (1, len(LEGS)))
+    start = start + rng.normal(0.0, sim.cpg_jitter, start.shape) if sim.cpg_jitter > 0 else start
+    cpg = SO2Oscillators(weights, cfg.cpg.bias, start)
+    motor_map = MotorMap(cfg.robot)
+    locked_pose = motor_map(np.zeros((2, len(LEGS))))  # a damaged leg stays at its offsets
+    world = QuadrupedWorld(cfg.robot, cfg.scenario, sim, gui=gui)
+    try:
+        body_weight_n = world.robot_mass * GRAVITY
+        feedback = make_feedback(cfg, body_weight_n)
+        sensor = GrfSensor(cfg.scenario, body_weight_n, rng)
+        cycle = np.stack([motor_map(np.array([[np.sin(p)], [np.cos(p)]]) * 0.9)
+                          for p in np.linspace(0, 2 * np.pi, 24, endpoint=False)])
+        reach = max(world.foot_depth(pose) for pose in cycle)
+        standing_height = world.foot_depth(locked_pose)
+        jitter = rng.uniform(0.0, sim.release_jitter_m) if sim.release_jitter_m > 0 else 0.0
+        world.hold_in_air(reach + cfg.robot.release_height_m + jitter)
+        world.set_joint_positions(motor_map(cpg.outputs))
+
+        hold = sim.hold_updates
+        total = hold + int(round(sim.duration_s * sim.control_hz))
+        trace = Trace(sim.control_hz, hold, np.empty((total, 2, 4)), np.empty((total, 4)),
+                      np.empty((total, 12)), np.empty((total, 12)), np.empty((total, 3)),
+                      np.empty((total, 3)))
+        for n in range(total):
+            if n == hold:
+                world.release()
+            obs = world.step(motor_map(cpg.outputs), locked_pose)
+            sensed = sensor(obs.grf)
+            trace.cpg_outputs[n] = cpg.outputs
+            trace.grf[n] = sensed
+            trace.joint_torque[n] = obs.joint_torque
+            trace.joint_velocity[n] = obs.joint_velocity
+            trace.base_position[n] = obs.base_position
+            trace.base_rpy[n] = obs.base_rpy
+            cpg.step(feedback(sensed, cpg))
+        facts = {"robot_mass": world.robot_mass, "total_mass": world.total_mass,
+                 "standing_height": standing_height}
+    finally:
+        world.close()
+    return trace, facts
+
+
+def evaluate(cfg: ExperimentConfig, trace: Trace, facts: dict) -> dict:
+    """The metric columns of one trial (DESIGN.md §5-6) from its trace."""
+    m = cfg.metrics
+    after = slice(trace.release, None)
+    outputs = trace.cpg_outputs[after]
+    position = trace.base_position[after]
+    if not (np.all(np.isfinite(outputs)) and np.all(np.isfinite(position))):
+        return {"status": "diverged", "error": "non-finite state"}
+    gait = gait_metrics(outputs, trace.rate_hz, m.target_gait, m.window, m.threshold, m.last_s,
+                        m.printed_std, m.success_tolerance_rad)
+    fell = bool(np.min(position[:, 2]) < 0.5 * facts["standing_height"])
+    forward_m = float(position[-1, 0] - position[0, 0])
+    # COT over the formed locomotion: from convergence on, else the whole run
+    start = int(round(gait.convergence_time_s * trace.rate_hz)) if gait.converged else 0
+    distance = float(np.linalg.norm(position[-1, :2] - position[start, :2]))
+    power = mechanical_power(trace.joint_torque[after][start:], trace.joint_velocity[after][start:])
+    duration = (len(position) - start) / trace.rate_hz
+    cot = cost_of_transport(power, 1.0 / trace.rate_hz, facts["total_mass"], distance, GRAVITY)
+    success = (gait.converged and gait.target_distance <= m.success_tolerance_rad
+               and not fell and forward_m > 0)
+    return {
+        "status": "fell" if fell else "ok",
+        "error": "",
+        "converged": gait.converged,
+        "convergence_time_s": gait.convergence_time_s,
+        "success": bool(success),
+        "phase_deviation": gait.phase_deviation,
+        "cot": cot,
+        "distance_m": distance,
+        "forward_m": forward_m,
+        "speed_mps": distance / duration if duration > 0 else float("nan"),
+        "phi12": gait.phi_mean_last[0],
+        "phi13": gait.phi_mean_last[1],
+        "phi14": gait.phi_mean_last[2],
+        "target_distance_rad": gait.target_distance,
+        "gait": gait.gait,
+    }
+
+
+def run_trial(cfg: ExperimentConfig, study: str = "run", gui: bool = False,
+              commit: str = "") -> tuple[dict, Trace | None]:
+    """One complete row of trials.csv; a trial that raises becomes an 'error' row."""
+    began = time.perf_counter()
+    row = {"study": study, "trial_key": cfg.key(), "seed": cfg.seed, "robot": cfg.robot.name,
+           "cpg": cfg.cpg.name, "feedback": cfg.feedback.name,
+           "feedback_param": feedback_param(cfg), "scenario": cfg.scenario.name}
+    trace = None
+    try:
+        trace, facts = simulate(cfg, gui=gui)
+        row.update(evaluate(cfg, trace, facts))
+    except Exception as exc:  # a crashing trial is a row, and the study goes on
+        row.update({"status": "error", "error": f"{type(exc).__name__}: {exc}"})
+    row.update({"wall_s": round(time.perf_counter() - began, 3), "version": __version__,
+                "commit": commit})
+    return row, trace

@@ -1,0 +1,48 @@
+import numpy as np
+import pytest
+
+from cpgexp.cpg.so2 import SO2Oscillators, so2_weights
+from cpgexp.feedback import NoFeedback
+from cpgexp.feedback.phase_modulation import PhaseModulation
+from cpgexp.feedback.phase_reset import PhaseReset
+
+MG = 2.5 * 9.81
+
+
+def oscillators(outputs):
+    return SO2Oscillators(so2_weights(0.08), 0.01, np.array(outputs, dtype=float))
+
+
+def test_pr_rising_edge_resets_to_tanh1_tanh0():
+    osc = oscillators([[0.3, -0.5], [0.8, 0.6]])
+    reset = PhaseReset(0.64, MG, legs=2)
+    threshold = 0.64 * MG / 4
+    osc.step(reset(np.array([0.0, 0.0]), osc))
+    out = osc.step(reset(np.array([threshold + 1.0, 0.0]), osc))
+    assert out[:, 0] == pytest.approx([0.7616, 0.0], abs=1e-3)
+    free = oscillators([[0.3, -0.5], [0.8, 0.6]])
+    free.step()
+    assert out[:, 1] == pytest.approx(free.step()[:, 1])  # leg 2 never loaded: untouched
+
+
+def test_pr_fires_once_per_touchdown():
+    osc = oscillators([[0.3], [0.8]])
+    reset = PhaseReset(0.64, MG, legs=1)
+    high = np.array([MG])
+    assert np.any(reset(high, osc) != 0)
+    assert np.all(reset(high, osc) == 0)  # still loaded: no second reset
+
+
+def test_pm_term_sign_and_size():
+    osc = oscillators([[0.5], [-0.4]])
+    term = PhaseModulation(0.36, MG)(np.array([MG / 2]), osc)
+    load = 0.36 * 0.5
+    assert term[0, 0] == pytest.approx(-load * np.cos(0.5))
+    assert term[1, 0] == pytest.approx(-load * np.sin(-0.4))
+    assert term[0, 0] < 0 < term[1, 0]
+
+
+def test_pm_is_zero_without_load_and_none_is_zero():
+    osc = oscillators([[0.5, 0.1], [-0.4, 0.7]])
+    assert np.all(PhaseModulation(0.36, MG)(np.zeros(2), osc) == 0)
+    assert np.all(NoFeedback()(np.array([5.0, 9.0]), osc) == 0)

@@ -1,0 +1,35 @@
+import numpy as np
+import pytest
+
+from cpgexp.config import compose
+from cpgexp.robots.quadruped import QuadrupedWorld
+from cpgexp.trial import simulate
+
+
+def test_urdf_mass_and_servo_limits():
+    cfg = compose()
+    world = QuadrupedWorld(cfg.robot, cfg.scenario, cfg.sim)
+    try:
+        assert world.robot_mass == pytest.approx(2.5, abs=0.05)
+        info = world.client.getJointInfo(world.body, int(world.joints[0, 1]))
+        assert info[10] == pytest.approx(4.1) and info[11] == pytest.approx(4.8)
+    finally:
+        world.close()
+
+
+def test_payload_adds_mass():
+    cfg = compose(["scenario=load"])
+    world = QuadrupedWorld(cfg.robot, cfg.scenario, cfg.sim)
+    try:
+        assert world.total_mass == pytest.approx(world.robot_mass + 0.6)
+    finally:
+        world.close()
+
+
+def test_standing_robot_carries_its_weight_on_its_feet():
+    cfg = compose(["feedback=none", "sim.duration_s=3", "sim.hold_updates=30"])
+    trace, facts = simulate(cfg)
+    settled = trace.grf[-30:].sum(axis=1).mean()
+    assert settled == pytest.approx(facts["total_mass"] * 9.81, rel=0.15)
+    assert np.all(np.isfinite(trace.joint_torque))
+    assert np.all(trace.grf[: trace.release] == 0)  # held in the air: no ground contact
