@@ -22,6 +22,8 @@ app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_
 console = Console()
 errors = Console(stderr=True)
 
+QUICK = ["sim.duration_s=5", "sim.hold_updates=60"]
+STUDY_DIR_FILE = "study.yaml"
 OverridesArg = typer.Argument(None, help="Hydra overrides, e.g. feedback=pr seed=3",
                               show_default=False)
 
@@ -38,9 +40,14 @@ def load_config(overrides: list[str] | None) -> ExperimentConfig:
     except ConfigError as exc:
         fail(str(exc))
     urdf = getattr(cfg.robot, "urdf", None)
-    if urdf is not None and not resolve_path(urdf).is_file():
-        fail(f"robot.urdf={urdf!r}: file not found ({resolve_path(urdf)})")
+    if urdf is not None:
+        check_urdf(urdf)
     return cfg
+
+
+def check_urdf(urdf: str) -> None:
+    if not resolve_path(urdf).is_file():
+        fail(f"robot.urdf={urdf!r}: file not found ({resolve_path(urdf)})")
 
 
 def _fmt(value: object) -> str:
@@ -75,7 +82,7 @@ def run(
 
     overrides = list(overrides or [])
     if quick:
-        overrides = ["sim.duration_s=5", "sim.hold_updates=60"] + overrides
+        overrides = QUICK + overrides
     cfg = load_config(overrides)
     try:
         folder = new_run_dir("run", out, cfg.key())
@@ -103,27 +110,201 @@ def show_config(overrides: Optional[list[str]] = OverridesArg) -> None:
     console.print(f"# trial_key: {cfg.key()}", highlight=False, markup=False)
 
 
-def _not_built(name: str, issue: int) -> None:
-    fail(f"`cpgexp {name}` is not built yet (issue {issue})")
+def _study_preset(overrides: list[str]) -> tuple[list[str], int | None]:
+    """Expand a `study=NAME` pseudo-override into the preset's overrides and trial count."""
+    from omegaconf import OmegaConf
+
+    from cpgexp.config import CONF_DIR
+
+    presets = sorted(p.stem for p in (CONF_DIR / "study").glob("*.yaml"))
+    chosen = [o for o in overrides if o.startswith("study=")]
+    rest = [o for o in overrides if not o.startswith("study=")]
+    if not chosen:
+        return rest, None
+    name = chosen[-1].split("=", 1)[1]
+    if name not in presets:
+        fail(f"study={name!r} is unknown; valid: {', '.join(presets)}")
+    preset = OmegaConf.load(CONF_DIR / "study" / f"{name}.yaml")
+    return list(preset.overrides) + rest, int(preset.trials)
 
 
-@app.command(context_settings={"allow_extra_args": True, "ignore_unknown_options": True})
-def sweep(ctx: typer.Context) -> None:
-    """A grid of trials from comma lists / range() in the overrides (not built yet)."""
-    _not_built("sweep", 4)
+def run_study(command: str, overrides: list[str], trials: int | None, jobs: int | None,
+              executor: str, out: Path | None, resume: Path | None, quick: bool) -> Path:
+    """Build, run (or resume) and summarise a study; returns its folder."""
+    import os
+
+    from omegaconf import OmegaConf
+
+    from cpgexp.executors import EXECUTORS, run_local, run_submitit
+    from cpgexp.studies import build_specs, done_keys, run_spec
+
+    if executor not in EXECUTORS:
+        fail(f"--executor {executor!r} is unknown; valid: {', '.join(EXECUTORS)}")
+    jobs = jobs if jobs is not None else (os.cpu_count() or 1)
+    if jobs < 1:
+        fail(f"--jobs {jobs}: must be at least 1")
+    if resume is not None:
+        saved = resume / STUDY_DIR_FILE
+        if not saved.is_file():
+            fail(f"--resume {resume}: no {STUDY_DIR_FILE} there (not a cpgexp study folder)")
+        meta = OmegaConf.to_container(OmegaConf.load(saved))
+        folder, overrides, trials = resume, list(meta["overrides"]), int(meta["trials"])
+        command = meta["command"]
+    else:
+        overrides, preset_trials = _study_preset(overrides)
+        trials = trials if trials is not None else (preset_trials or 15)
+        if quick:
+            overrides = QUICK + overrides
+    commit = git_commit()
+    try:
+        specs, swept = build_specs(overrides, trials, command, commit)
+    except ConfigError as exc:
+        fail(str(exc))
+    for urdf in sorted({str(spec.config["robot"].get("urdf")) for spec in specs} - {"None"}):
+        check_urdf(urdf)
+    if resume is None:
+        try:
+            folder = new_run_dir(command, out, _hash(overrides, trials))
+        except ResultsError as exc:
+            fail(str(exc))
+        (folder / STUDY_DIR_FILE).write_text(OmegaConf.to_yaml(OmegaConf.create(
+            {"command": command, "overrides": overrides, "trials": trials, "swept": swept})))
+        (folder / "config.yaml").write_text(OmegaConf.to_yaml(OmegaConf.create(specs[0].config)))
+    from cpgexp.studies import trial_key
+    finished = done_keys(folder / "trials.csv")
+    todo = [spec for spec in specs if trial_key(spec) not in finished]
+    console.print(f"{command}: {len(specs)} trials ({len(specs) - len(todo)} already done), "
+                  f"{jobs} {executor} worker(s) -> {folder}")
+    _run_with_progress(todo, swept, jobs, executor, folder, run_local, run_submitit, run_spec)
+    _summarise(folder, swept)
+    return folder
 
 
-@app.command("compare-pm-pr", context_settings={"allow_extra_args": True,
-                                                "ignore_unknown_options": True})
-def compare_pm_pr(ctx: typer.Context) -> None:
-    """The paper's PM-vs-PR study over S1-S4 (not built yet)."""
-    _not_built("compare-pm-pr", 4)
+def _hash(overrides: list[str], trials: int) -> str:
+    import hashlib
+
+    return hashlib.sha1(repr((overrides, trials)).encode()).hexdigest()[:8]
+
+
+def _run_with_progress(todo, swept, jobs, executor, folder, run_local, run_submitit, run_spec) -> None:
+    from rich.progress import (BarColumn, MofNCompleteColumn, Progress, TextColumn,
+                               TimeElapsedColumn, TimeRemainingColumn)
+
+    if not todo:
+        return
+    specs = [spec.as_dict() for spec in todo]
+    rows = (run_local(run_spec, specs, jobs) if executor == "local"
+            else run_submitit(run_spec, specs, jobs, folder / "submitit"))
+    successes = done = 0
+    progress = Progress(TextColumn("[bold]trials"), BarColumn(), MofNCompleteColumn(),
+                        TextColumn("success {task.fields[rate]}"), TimeElapsedColumn(),
+                        TextColumn("ETA"), TimeRemainingColumn(), console=console)
+    with TrialTable(folder / "trials.csv", columns_for(swept)) as table, progress:
+        task = progress.add_task("trials", total=len(specs), rate="—")
+        try:
+            for row in rows:
+                table.add(row)
+                done += 1
+                successes += bool(row.get("success"))
+                progress.update(task, advance=1, rate=f"{successes}/{done}")
+        except KeyboardInterrupt:
+            progress.stop()
+            errors.print(f"interrupted: {done} new rows saved; continue with "
+                         f"`cpgexp {todo[0].study} --resume {folder}`")
+            raise typer.Exit(130)
+
+
+def _summarise(folder: Path, swept: list[str]) -> None:
+    import pandas as pd
+
+    from cpgexp.report import draw_study
+    from cpgexp.studies import study_summary
+
+    trials = pd.read_csv(folder / "trials.csv")
+    if trials.empty:
+        console.print(f"results: {folder} (no trials finished)")
+        return
+    summary = study_summary(trials, swept)
+    summary.to_csv(folder / "summary.csv", index=False)
+    figures = draw_study(folder)
+    table = Table(title=f"summary ({len(trials)} trials)", header_style="bold")
+    shown = [c for c in summary.columns if c in ("feedback", "feedback_param", "scenario", *swept,
+             "n", "success_rate", "T_mean", "T_median", "phase_deviation_mean", "cot_mean")]
+    for column in shown:
+        table.add_column(column, justify="right")
+    for _, r in summary.iterrows():
+        table.add_row(*[_fmt(r[c]) for c in shown])
+    console.print(table)
+    console.print(f"results: {folder}  (figures: {', '.join(p.name for p in figures) or 'none'})")
+
+
+TrialsOpt = typer.Option(None, "--trials", help="seeds per grid point (default: preset or 15)")
+JobsOpt = typer.Option(None, "--jobs", help="worker processes (default: all cores)")
+ExecutorOpt = typer.Option("local", "--executor", help="local | submitit")
+OutOpt = typer.Option(None, "--out", help="write results exactly here")
+ResumeOpt = typer.Option(None, "--resume", help="continue the study saved in this folder")
+QuickOpt = typer.Option(False, "--quick", help="5 s trials (smoke runs, CI)")
+
+
+@app.command()
+def sweep(overrides: Optional[list[str]] = OverridesArg, trials: Optional[int] = TrialsOpt,
+          jobs: Optional[int] = JobsOpt, executor: str = ExecutorOpt,
+          out: Optional[Path] = OutOpt, resume: Optional[Path] = ResumeOpt,
+          quick: bool = QuickOpt) -> None:
+    """A grid from comma lists / range(a,b,step) in the overrides x --trials seeds.
+
+    Presets: study=pm_gain (paper Fig. 4), study=pr_threshold (Fig. 5).
+    """
+    run_study("sweep", list(overrides or []), trials, jobs, executor, out, resume, quick)
+
+
+@app.command("compare-pm-pr")
+def compare_pm_pr(overrides: Optional[list[str]] = OverridesArg, trials: Optional[int] = TrialsOpt,
+                  jobs: Optional[int] = JobsOpt, executor: str = ExecutorOpt,
+                  out: Optional[Path] = OutOpt, resume: Optional[Path] = ResumeOpt,
+                  quick: bool = QuickOpt) -> None:
+    """The paper's study: PM (γ=0.36) vs PR (F_t=0.64) in S1-S4 (Fig. 7-11)."""
+    grid = ["feedback=pm,pr", "scenario=normal,noise,damage,load"]
+    run_study("compare-pm-pr", grid + list(overrides or []), trials, jobs, executor, out, resume,
+              quick)
+
+
+@app.command()
+def report(folder: Path = typer.Argument(..., help="a results folder of sweep/compare-pm-pr")) -> None:
+    """Redraw summary.csv and every figure of a results folder from its CSVs alone."""
+    from omegaconf import OmegaConf
+
+    if not (folder / "trials.csv").is_file():
+        fail(f"{folder}: no trials.csv there (not a cpgexp results folder)")
+    meta = OmegaConf.load(folder / STUDY_DIR_FILE) if (folder / STUDY_DIR_FILE).is_file() else {}
+    _summarise(folder, list(meta.get("swept", [])))
+
+
+@app.command()
+def prc(overrides: Optional[list[str]] = OverridesArg,
+        out: Path = typer.Option(Path("results/prc.png"), "--out", help="PNG to write")) -> None:
+    """Phase-response curve of PM for the configured CPG and gain: where in the cycle a
+    loaded leg lingers (negative) or hurries (positive). Nothing is simulated."""
+    from cpgexp.cpg.so2 import so2_weights
+    from cpgexp.feedback.phase_modulation import phase_response
+    from cpgexp.report import phase_response_figure
+
+    cfg = load_config(overrides)
+    gain = getattr(cfg.feedback, "gain", None)
+    if gain is None:
+        fail(f"prc needs feedback=pm (got feedback={cfg.feedback.name})")
+    weights = so2_weights(cfg.cpg.mi, cfg.cpg.diagonal, cfg.cpg.base)
+    curves = {f"F/mg = {load:g}": phase_response(weights, cfg.cpg.bias, gain, load)
+              for load in (0.25, 0.5)}
+    out.parent.mkdir(parents=True, exist_ok=True)
+    phase_response_figure(curves, f"PM phase response, γ = {gain:g}, MI = {cfg.cpg.mi:g}", out)
+    console.print(f"figure: {out}")
 
 
 @app.command(context_settings={"allow_extra_args": True, "ignore_unknown_options": True})
 def train(ctx: typer.Context) -> None:
     """Learning: looper CPG-actor-critic, biped NN actor-critic (not built yet)."""
-    _not_built("train", 6)
+    fail("`cpgexp train` is not built yet (issues 6, 7)")
 
 
 def main() -> None:

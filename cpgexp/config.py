@@ -62,6 +62,9 @@ class QuadrupedConfig:
     position_gain: float = 0.3
     velocity_gain: float = 1.0
     foot_friction: float = 0.8
+    foot_stiffness_n_m: float = 0.0
+    foot_damping_n_s_m: float = 0.0
+    grf_filter: float = 1.0
     release_height_m: float = 0.02
 
     def __post_init__(self) -> None:
@@ -70,6 +73,12 @@ class QuadrupedConfig:
         _check_range(self, "position_gain", 0.0, 10.0, low_open=True)
         _check_range(self, "velocity_gain", 0.0, 10.0)
         _check_range(self, "foot_friction", 0.0, 5.0)
+        _check_range(self, "foot_stiffness_n_m", 0.0, 1e7)
+        _check_range(self, "foot_damping_n_s_m", 0.0, 1e5)
+        _check_range(self, "grf_filter", 0.0, 1.0, low_open=True)
+        if (self.foot_stiffness_n_m > 0) != (self.foot_damping_n_s_m > 0):
+            raise ConfigError("robot.foot_stiffness_n_m and robot.foot_damping_n_s_m go together: "
+                              "set both > 0 (a compliant foot pad) or both 0 (rigid contact)")
         _check_range(self, "release_height_m", 0.0, 0.5)
         for joint in ("hip2", "knee"):
             for end in ("front", "hind"):

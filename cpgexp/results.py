@@ -16,7 +16,7 @@ CORE_COLUMNS = [
     "status", "error", "converged", "convergence_time_s", "success", "phase_deviation", "cot",
     "distance_m", "speed_mps", "phi12", "phi13", "phi14", "gait", "wall_s", "version", "commit",
 ]
-EXTRA_COLUMNS = ["forward_m", "target_distance_rad"]
+EXTRA_COLUMNS = ["forward_m", "target_distance_rad", "grf_RF", "grf_RH", "grf_LF", "grf_LH"]
 RESULT_FILES = ("trials.csv", "config.yaml", "summary.csv")
 
 

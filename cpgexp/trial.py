@@ -68,7 +68,7 @@ def simulate(cfg: ExperimentConfig, gui: bool = False) -> tuple[Trace, dict]:
     try:
         body_weight_n = world.robot_mass * GRAVITY
         feedback = make_feedback(cfg, body_weight_n)
-        sensor = GrfSensor(cfg.scenario, body_weight_n, rng)
+        sensor = GrfSensor(cfg.scenario, body_weight_n, rng, cfg.robot.grf_filter)
         cycle = np.stack([motor_map(np.array([[np.sin(p)], [np.cos(p)]]) * 0.9)
                           for p in np.linspace(0, 2 * np.pi, 24, endpoint=False)])
         reach = max(world.foot_depth(pose) for pose in cycle)
@@ -111,7 +111,11 @@ def evaluate(cfg: ExperimentConfig, trace: Trace, facts: dict) -> dict:
         return {"status": "diverged", "error": "non-finite state"}
     gait = gait_metrics(outputs, trace.rate_hz, m.target_gait, m.window, m.threshold, m.last_s,
                         m.printed_std, m.success_tolerance_rad)
-    fell = bool(np.min(position[:, 2]) < 0.5 * facts["standing_height"])
+    rpy = trace.base_rpy[after]
+    upright = np.cos(rpy[:, 0]) * np.cos(rpy[:, 1])  # z-component of the body's up axis
+    # fallen: body below half its standing height, or tipped more than 60° from upright
+    fell = bool(np.min(position[:, 2]) < 0.5 * facts["standing_height"]
+                or np.min(upright) < np.cos(np.radians(60)))
     forward_m = float(position[-1, 0] - position[0, 0])
     # COT over the formed locomotion: from convergence on, else the whole run
     start = int(round(gait.convergence_time_s * trace.rate_hz)) if gait.converged else 0
@@ -137,6 +141,9 @@ def evaluate(cfg: ExperimentConfig, trace: Trace, facts: dict) -> dict:
         "phi14": gait.phi_mean_last[2],
         "target_distance_rad": gait.target_distance,
         "gait": gait.gait,
+        # mean sensed GRF per leg over the last seconds: the paper's Fig. 10-11 distributions
+        **{f"grf_{leg}": float(v) for leg, v in
+           zip(LEGS, trace.grf[after][-int(round(m.last_s * trace.rate_hz)):].mean(axis=0))},
     }
 
 

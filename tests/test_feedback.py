@@ -46,3 +46,13 @@ def test_pm_is_zero_without_load_and_none_is_zero():
     osc = oscillators([[0.5, 0.1], [-0.4, 0.7]])
     assert np.all(PhaseModulation(0.36, MG)(np.zeros(2), osc) == 0)
     assert np.all(NoFeedback()(np.array([5.0, 9.0]), osc) == 0)
+
+
+def test_pm_phase_response_delays_near_o2_max_and_advances_near_o2_min():
+    from cpgexp.feedback.phase_modulation import phase_response
+
+    psi, shift = phase_response(so2_weights(0.08), 0.01, gain=0.36, load=0.5)
+    near = lambda angle: shift[np.argmin(np.abs(np.angle(np.exp(1j * (psi - angle)))))]
+    assert near(np.radians(-20)) < -0.1  # lingers just before o1 crosses zero upward
+    assert near(np.radians(170)) > 0.1  # hurries while o2 is at its minimum
+    assert np.all(np.abs(phase_response(so2_weights(0.08), 0.01, gain=0.0, load=0.5)[1]) < 1e-12)

@@ -26,3 +26,28 @@ class PhaseModulation:
         load = self.gain * np.asarray(grf, dtype=float) / self.body_weight_n
         o = oscillators.outputs
         return np.vstack((-load * np.cos(o[0]), -load * np.sin(o[1])))
+
+
+def phase_response(weights: np.ndarray, bias: float, gain: float, load: float,
+                   samples: int = 72) -> tuple[np.ndarray, np.ndarray]:
+    """Phase shift per update caused by PM on the free limit cycle, against the phase.
+
+    Phase ψ = atan2(o1, o2) (o1 = A sin ψ, o2 = A cos ψ; ψ grows along the cycle). For each
+    sampled point, one update with the PM term at load F/mg = `load` is compared with one
+    free update. Negative values: a loaded leg lingers there; positive: it hurries on.
+    Returns (ψ in radians, shift in radians per update), sorted by ψ.
+    """
+    from cpgexp.cpg.so2 import SO2Oscillators
+
+    osc = SO2Oscillators(weights, bias, np.array([[0.0], [0.2]]))
+    for _ in range(2000):
+        osc.step()
+    period_points = np.hstack([osc.step().copy() for _ in range(samples * 4)])
+    pm = PhaseModulation(gain, body_weight_n=1.0)
+    cycle = SO2Oscillators(weights, bias, period_points)
+    free = np.tanh(cycle.recurrent_input())
+    loaded = np.tanh(cycle.recurrent_input() + pm(np.full(cycle.count, load), cycle))
+    psi = np.arctan2(period_points[0], period_points[1])
+    shift = np.angle(np.exp(1j * (np.arctan2(loaded[0], loaded[1]) - np.arctan2(free[0], free[1]))))
+    order = np.argsort(psi)
+    return psi[order], shift[order]

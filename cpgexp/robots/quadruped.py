@@ -59,6 +59,9 @@ class QuadrupedWorld:
         self.foot_links = self.joints[:, 2]  # the shank carries the foot sphere
         for link in self.foot_links:
             c.changeDynamics(self.body, int(link), lateralFriction=robot.foot_friction)
+            if robot.foot_stiffness_n_m > 0:  # a rubber foot pad instead of a rigid contact
+                c.changeDynamics(self.body, int(link), contactStiffness=robot.foot_stiffness_n_m,
+                                 contactDamping=robot.foot_damping_n_s_m)
         for joint in self.joint_list:  # the servo's no-load speed bounds every joint
             c.changeDynamics(self.body, joint, maxJointVelocity=robot.max_speed_rad_s)
         self.robot_mass = sum(c.getDynamicsInfo(self.body, j)[0] for j in [-1] + self.joint_list)

@@ -1,0 +1,168 @@
+"""Figures drawn from saved CSVs only, so any figure can be redrawn without re-simulating."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+from omegaconf import OmegaConf  # noqa: E402
+
+
+def _numeric(values: pd.Series) -> bool:
+    return pd.to_numeric(values, errors="coerce").notna().all()
+
+
+def sweep_figure(summary: pd.DataFrame, key: str, path: Path) -> Path:
+    """Fig. 4/5 style: T (mean ± std over successful trials) and success rate vs a swept value."""
+    data = summary.copy()
+    data[key] = pd.to_numeric(data[key])
+    data = data.sort_values(key)
+    fig, ax = plt.subplots(figsize=(6.4, 3.6))
+    ax.errorbar(data[key], data["T_mean"], yerr=data["T_std"].fillna(0), fmt="o", color="tab:green",
+                capsize=3, label="convergence time T (successful trials)")
+    ax.set_xlabel(key)
+    ax.set_ylabel("T [s]", color="tab:green")
+    twin = ax.twinx()
+    twin.plot(data[key], 100 * data["success_rate"], "s-", color="tab:blue", label="success rate")
+    twin.set_ylabel("success rate [%]", color="tab:blue")
+    twin.set_ylim(-5, 105)
+    ax.set_title(f"{int(data['n'].iloc[0])} trials per value")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
+
+
+SCENARIO_ORDER = ["normal", "noise", "damage", "load"]
+BOX_METRICS = {"convergence_time_s": "convergence time T [s]",
+               "phase_deviation": "phase deviation φ^s", "cot": "cost of transport"}
+
+
+def comparison_figure(trials: pd.DataFrame, metric: str, label: str, path: Path) -> Path:
+    """Fig. 7-9 style: one box per (scenario, mechanism), PM beside PR; successful trials."""
+    ok = trials[trials["success"].astype(str).str.lower() == "true"]
+    scenarios = [s for s in SCENARIO_ORDER if s in set(trials["scenario"])] + \
+        sorted(set(trials["scenario"]) - set(SCENARIO_ORDER))
+    fig, ax = plt.subplots(figsize=(7, 3.6))
+    for i, scenario in enumerate(scenarios):
+        for j, (mechanism, color) in enumerate((("pm", "tab:green"), ("pr", "tab:orange"))):
+            values = pd.to_numeric(ok.loc[(ok["scenario"] == scenario) & (ok["feedback"] == mechanism),
+                                          metric], errors="coerce").dropna()
+            if len(values):
+                box = ax.boxplot(values, positions=[3 * i + j], widths=0.8, patch_artist=True,
+                                 showmeans=True, meanline=True)
+                for patch in box["boxes"]:
+                    patch.set_facecolor(color)
+    ax.set_xticks([3 * i + 0.5 for i in range(len(scenarios))],
+                  [f"S{SCENARIO_ORDER.index(s) + 1} {s}" if s in SCENARIO_ORDER else s
+                   for s in scenarios])
+    ax.set_ylabel(label)
+    ax.set_title("PM (green) vs PR (orange), successful trials; dashed: mean")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
+
+
+def grf_figure(trials: pd.DataFrame, mechanism: str, path: Path) -> Path:
+    """Fig. 10-11 style: per scenario, the distribution over trials of each leg's mean GRF."""
+    legs = ["RF", "RH", "LF", "LH"]
+    rows = trials[(trials["feedback"] == mechanism) & (trials["status"] == "ok")]
+    scenarios = [s for s in SCENARIO_ORDER if s in set(rows["scenario"])]
+    fig, axes = plt.subplots(1, max(1, len(scenarios)), figsize=(2.6 * max(1, len(scenarios)), 3),
+                             sharey=True, squeeze=False)
+    for ax, scenario in zip(axes[0], scenarios):
+        data = [pd.to_numeric(rows.loc[rows["scenario"] == scenario, f"grf_{leg}"],
+                              errors="coerce").dropna() for leg in legs]
+        ax.boxplot(data, tick_labels=legs)
+        ax.set_title(scenario)
+    axes[0][0].set_ylabel("mean GRF, last 5 s [N]")
+    fig.suptitle(f"GRF distribution per leg under {mechanism.upper()}")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
+
+
+def draw_study(folder: Path) -> list[Path]:
+    """Every figure a study folder's CSVs support."""
+    folder = Path(folder)
+    figures = folder / "figures"
+    figures.mkdir(exist_ok=True)
+    summary = pd.read_csv(folder / "summary.csv")
+    trials = pd.read_csv(folder / "trials.csv")
+    meta = OmegaConf.load(folder / "study.yaml") if (folder / "study.yaml").exists() else {}
+    drawn = []
+    for key in meta.get("swept", []):
+        if key in summary and _numeric(summary[key]) and summary[key].nunique() > 1:
+            others = [k for k in meta.get("swept", []) if k != key]
+            if not others:
+                name = key.replace(".", "_")
+                drawn.append(sweep_figure(summary, key, figures / f"sweep_{name}.png"))
+    if {"pm", "pr"} <= set(trials["feedback"]) and trials["scenario"].nunique() > 1:
+        for metric, label in BOX_METRICS.items():
+            drawn.append(comparison_figure(trials, metric, label, figures / f"box_{metric}.png"))
+        for mechanism in ("pm", "pr"):
+            drawn.append(grf_figure(trials, mechanism, figures / f"grf_{mechanism}.png"))
+    return drawn
+
+
+def trace_figure(trace_path: Path, path: Path, stance_fraction: float = 0.1) -> Path:
+    """Gait diagram (stance per leg from GRF) above the phase differences φ12, φ13, φ14 and
+    φ^std, for one traced trial (paper Fig. 3C-D style). Stance: GRF above `stance_fraction`
+    of the trial's 95th-percentile GRF, so the diagram needs no robot constants."""
+    from cpgexp.metrics import phase_differences, phase_std_sum
+
+    data = np.load(trace_path)
+    rate, release = float(data["rate_hz"]), int(data["release"])
+    grf = data["grf"][release:]
+    outputs = data["cpg_outputs"][release:]
+    t = np.arange(len(grf)) / rate
+    phi = phase_differences(outputs)
+    phi_std = phase_std_sum(phi)
+    legs = [str(leg) for leg in data["legs"]]
+    threshold = stance_fraction * np.percentile(grf, 95)
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(8, 5), sharex=True,
+                                      gridspec_kw={"height_ratios": [1, 2]})
+    for k, leg in enumerate(legs):
+        on = grf[:, k] > threshold
+        top.fill_between(t, k - 0.4, k + 0.4, where=on, step="mid", color="black", linewidth=0)
+    top.set_yticks(range(len(legs)), legs)
+    top.set_ylim(-0.6, len(legs) - 0.4)
+    top.invert_yaxis()
+    top.set_title("gait diagram (black: stance, GRF above 10 % of its 95th percentile)")
+    for j, name in enumerate(("φ12", "φ13", "φ14")):
+        bottom.plot(t, phi[:, j], label=name, linewidth=1)
+    bottom.plot(t, phi_std, color="grey", linewidth=0.8, label="φ^std")
+    bottom.axhline(0.7, color="red", linestyle=":", linewidth=0.8)
+    bottom.set_yticks([0, np.pi / 2, np.pi], ["0", "π/2", "π"])
+    bottom.set_xlabel("time after release [s]")
+    bottom.set_ylabel("phase difference [rad]")
+    bottom.legend(loc="upper right", ncol=4, fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
+
+
+def phase_response_figure(curves: dict[str, tuple[np.ndarray, np.ndarray]], title: str,
+                          path: Path) -> Path:
+    """PM phase-response curves (degrees of phase shift per update against ψ)."""
+    fig, ax = plt.subplots(figsize=(6.4, 3.4))
+    for label, (psi, shift) in curves.items():
+        ax.plot(np.degrees(psi), np.degrees(shift), label=label)
+    ax.axhline(0, color="grey", linewidth=0.8)
+    ax.set_xlabel("CPG phase ψ = atan2(o1, o2) [deg]")
+    ax.set_ylabel("phase shift per update [deg]")
+    ax.set_xticks(range(-180, 181, 45))
+    ax.set_title(title)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
