@@ -301,10 +301,55 @@ def prc(overrides: Optional[list[str]] = OverridesArg,
     console.print(f"figure: {out}")
 
 
-@app.command(context_settings={"allow_extra_args": True, "ignore_unknown_options": True})
-def train(ctx: typer.Context) -> None:
-    """Learning: looper CPG-actor-critic, biped NN actor-critic (not built yet)."""
-    fail("`cpgexp train` is not built yet (issues 6, 7)")
+LEARNERS = {  # learner -> (module, the robot it learns on)
+    "cpg_actor_critic": ("cpgexp.learning.cpg_actor_critic", "looper"),
+    "nnrl": ("cpgexp.learning.nnrl", "biped3"),
+}
+
+
+@app.command()
+def train(overrides: Optional[list[str]] = OverridesArg, out: Optional[Path] = OutOpt,
+          quick: bool = typer.Option(False, "--quick", help="a few short episodes (smoke runs)")
+          ) -> None:
+    """Learning: `robot=looper learner=cpg_actor_critic` or `robot=biped3 learner=nnrl`."""
+    import importlib
+
+    cfg = load_config(overrides)
+    if cfg.learner.name not in LEARNERS:
+        fail(f"learner={cfg.learner.name!r} cannot train; valid: {', '.join(LEARNERS)}")
+    module_name, robot = LEARNERS[cfg.learner.name]
+    if cfg.robot.name != robot:
+        fail(f"learner={cfg.learner.name} trains robot={robot}, not robot={cfg.robot.name}")
+    try:
+        folder = new_run_dir("train", out, cfg.key())
+    except ResultsError as exc:
+        fail(str(exc))
+    (folder / "config.yaml").write_text(cfg.to_yaml())
+    module = importlib.import_module(module_name)
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+
+    progress = Progress(TextColumn(f"[bold]{cfg.learner.name}"), BarColumn(), MofNCompleteColumn(),
+                        TextColumn("{task.fields[last]}"), TimeRemainingColumn(), console=console)
+    total = getattr(cfg.learner, "quick_iterations" if quick else "iterations", None) or \
+        getattr(cfg.learner, "quick_episodes" if quick else "episodes", None)
+    with progress:
+        task = progress.add_task("train", total=total, last="")
+
+        def on_step(index: int, row: dict) -> None:
+            shown = ", ".join(f"{k}={v:.3g}" for k, v in row.items()
+                              if isinstance(v, float) and k in ("mean_reward", "return",
+                                                                "distance_m", "steps_walked"))
+            progress.update(task, completed=index + 1, last=shown)
+
+        summary = module.train(cfg.robot, cfg.learner, cfg.seed, folder, quick, on_step)
+    table = Table(title=f"train {cfg.learner.name} on {cfg.robot.name}", header_style="bold")
+    table.add_column("result")
+    table.add_column("value", justify="right")
+    for key, value in summary.items():
+        if isinstance(value, (int, float, str, bool)):
+            table.add_row(key, _fmt(value))
+    console.print(table)
+    console.print(f"results: {folder}")
 
 
 def main() -> None:

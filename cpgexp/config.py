@@ -28,9 +28,12 @@ class ConfigError(ValueError):
     """A bad configuration value; the message is meant for the user, verbatim."""
 
 
-def _check_range(obj: Any, name: str, low: float | None = None, high: float | None = None,
-                 low_open: bool = False) -> None:
+def check_range(obj: Any, name: str, low: float | None = None, high: float | None = None,
+                low_open: bool = False) -> None:
+    """Raise ConfigError naming `obj.name` and the valid interval when it lies outside."""
     value = getattr(obj, name)
+    if not isinstance(value, (int, float)) or isinstance(value, bool):
+        raise ConfigError(f"{type(obj).__name__}.{name}={value!r} is not a number")
     too_low = low is not None and (value <= low if low_open else value < low)
     too_high = high is not None and value > high
     if too_low or too_high:
@@ -68,22 +71,22 @@ class QuadrupedConfig:
     release_height_m: float = 0.02
 
     def __post_init__(self) -> None:
-        _check_range(self, "max_torque_nm", 0.0, 50.0, low_open=True)
-        _check_range(self, "max_speed_rad_s", 0.0, 100.0, low_open=True)
-        _check_range(self, "position_gain", 0.0, 10.0, low_open=True)
-        _check_range(self, "velocity_gain", 0.0, 10.0)
-        _check_range(self, "foot_friction", 0.0, 5.0)
-        _check_range(self, "foot_stiffness_n_m", 0.0, 1e7)
-        _check_range(self, "foot_damping_n_s_m", 0.0, 1e5)
-        _check_range(self, "grf_filter", 0.0, 1.0, low_open=True)
+        check_range(self, "max_torque_nm", 0.0, 50.0, low_open=True)
+        check_range(self, "max_speed_rad_s", 0.0, 100.0, low_open=True)
+        check_range(self, "position_gain", 0.0, 10.0, low_open=True)
+        check_range(self, "velocity_gain", 0.0, 10.0)
+        check_range(self, "foot_friction", 0.0, 5.0)
+        check_range(self, "foot_stiffness_n_m", 0.0, 1e7)
+        check_range(self, "foot_damping_n_s_m", 0.0, 1e5)
+        check_range(self, "grf_filter", 0.0, 1.0, low_open=True)
         if (self.foot_stiffness_n_m > 0) != (self.foot_damping_n_s_m > 0):
             raise ConfigError("robot.foot_stiffness_n_m and robot.foot_damping_n_s_m go together: "
                               "set both > 0 (a compliant foot pad) or both 0 (rigid contact)")
-        _check_range(self, "release_height_m", 0.0, 0.5)
+        check_range(self, "release_height_m", 0.0, 0.5)
         for joint in ("hip2", "knee"):
             for end in ("front", "hind"):
-                _check_range(self, f"{end}_{joint}_gain", -1.5, 1.5)
-                _check_range(self, f"{end}_{joint}_offset", -2.0, 2.0)
+                check_range(self, f"{end}_{joint}_gain", -1.5, 1.5)
+                check_range(self, f"{end}_{joint}_offset", -2.0, 2.0)
 
 
 # --------------------------------------------------------------------------- cpg
@@ -98,8 +101,8 @@ class SO2Config:
     bias: float = 0.01
 
     def __post_init__(self) -> None:
-        _check_range(self, "mi", -0.18, 5.0)
-        _check_range(self, "diagonal", 0.0, 5.0, low_open=True)
+        check_range(self, "mi", -0.18, 5.0)
+        check_range(self, "diagonal", 0.0, 5.0, low_open=True)
 
 
 # --------------------------------------------------------------------------- feedback
@@ -111,7 +114,7 @@ class PhaseModulationConfig:
     gain: float = 0.36
 
     def __post_init__(self) -> None:
-        _check_range(self, "gain", 0.0, 10.0)
+        check_range(self, "gain", 0.0, 10.0)
 
 
 @dataclass
@@ -122,7 +125,7 @@ class PhaseResetConfig:
     threshold: float = 0.64
 
     def __post_init__(self) -> None:
-        _check_range(self, "threshold", 0.0, 10.0)
+        check_range(self, "threshold", 0.0, 10.0)
 
 
 @dataclass
@@ -142,9 +145,9 @@ class ScenarioConfig:
     payload_offset_x_m: float = -0.1
 
     def __post_init__(self) -> None:
-        _check_range(self, "grf_noise_frac", 0.0, 5.0)
-        _check_range(self, "payload_kg", 0.0, 5.0)
-        _check_range(self, "payload_offset_x_m", -0.15, 0.15)
+        check_range(self, "grf_noise_frac", 0.0, 5.0)
+        check_range(self, "payload_kg", 0.0, 5.0)
+        check_range(self, "payload_offset_x_m", -0.15, 0.15)
         if self.locked_leg not in ("",) + LEGS:
             raise ConfigError(f"scenario.locked_leg={self.locked_leg!r} is not a leg; "
                               f"valid: '' (none), {', '.join(LEGS)}")
@@ -165,13 +168,13 @@ class SimConfig:
     release_jitter_m: float = 0.0
 
     def __post_init__(self) -> None:
-        _check_range(self, "control_hz", 1.0, 1000.0)
-        _check_range(self, "physics_substeps", 1, 100)
-        _check_range(self, "solver_iterations", 1, 1000)
-        _check_range(self, "hold_updates", 0, 100000)
-        _check_range(self, "duration_s", 0.0, 3600.0, low_open=True)
-        _check_range(self, "cpg_jitter", 0.0, 0.5)
-        _check_range(self, "release_jitter_m", 0.0, 0.1)
+        check_range(self, "control_hz", 1.0, 1000.0)
+        check_range(self, "physics_substeps", 1, 100)
+        check_range(self, "solver_iterations", 1, 1000)
+        check_range(self, "hold_updates", 0, 100000)
+        check_range(self, "duration_s", 0.0, 3600.0, low_open=True)
+        check_range(self, "cpg_jitter", 0.0, 0.5)
+        check_range(self, "release_jitter_m", 0.0, 0.1)
 
 
 @dataclass
@@ -186,9 +189,9 @@ class MetricsConfig:
     def __post_init__(self) -> None:
         from cpgexp.metrics import GAITS
 
-        _check_range(self, "window", 2, 100000)
-        _check_range(self, "threshold", 0.0, 10.0, low_open=True)
-        _check_range(self, "last_s", 0.0, 3600.0, low_open=True)
+        check_range(self, "window", 2, 100000)
+        check_range(self, "threshold", 0.0, 10.0, low_open=True)
+        check_range(self, "last_s", 0.0, 3600.0, low_open=True)
         if self.target_gait not in GAITS:
             raise ConfigError(f"metrics.target_gait={self.target_gait!r} is unknown; "
                               f"valid: {', '.join(GAITS)}")
@@ -280,12 +283,13 @@ def _instantiate(group: str, node: DictConfig) -> Any:
     try:
         merged = OmegaConf.merge(OmegaConf.structured(options[name]), node)
         return OmegaConf.to_object(merged)
-    except ConfigError as exc:  # name the group the user typed, not the schema class
-        raise ConfigError(str(exc).replace(f"{options[name].__name__}.", f"{group}.")) from None
-    except OmegaConfBaseException as exc:
-        key = getattr(exc, "full_key", None) or getattr(exc, "key", None)
+    except OmegaConfBaseException as exc:  # unknown key or wrong type (before ValueError:
+        key = getattr(exc, "full_key", None) or getattr(exc, "key", None)  # it subclasses it)
         where = f"{group}.{key}" if key else group
         raise ConfigError(f"{where}: {_first_line(exc)}") from None
+    except ValueError as exc:  # range checks; name the group the user typed, not the class
+        message = " ".join(str(exc).split()).replace(f"{options[name].__name__}.", f"{group}.")
+        raise ConfigError(message if message.startswith(group) else f"{group}: {message}") from None
 
 
 def _first_line(exc: BaseException) -> str:

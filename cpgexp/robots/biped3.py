@@ -1,0 +1,335 @@
+"""Planar 3-link biped behind one small interface, in two implementations.
+
+`AnalyticBiped3` integrates the paper's equations (biped3_analytic.py); `PyBulletBiped3`
+simulates urdf/biped3.urdf. Both follow the paper's contact model: the stance foot is a pivot
+(in PyBullet a point-to-point constraint), the swing leg may pass the ground at mid-stance
+(the paper moves it out of the plane), and heel strike happens when the swing foot comes down
+to ground level ahead of the stance foot. At heel strike the analytic model applies the
+rigid impact map (eq. 3-4); PyBullet moves the pivot constraint to the new foot and lets its
+constraint solver compute the impulse, which is the same velocity-level problem.
+
+Observations are always in the paper's labels, obs = (θ1, θ2, θ3, θ̇1, θ̇2, θ̇3): stance leg,
+swing leg, torso; absolute angles to the vertical, clockwise positive. Torques are
+(u1, u2): torso on stance leg, torso on swing leg.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from cpgexp.config import check_range
+
+from cpgexp.robots import biped3_analytic as am
+
+REPO_ROOT = Path(__file__).resolve().parents[2]
+MODELS = ("analytic", "pybullet")
+
+
+@dataclass
+class Biped3Config:
+    """The robot and its episode rules. SI units; angles in rad."""
+
+    name: str = "biped3"
+    model: str = "analytic"              # analytic | pybullet
+    urdf: str = "urdf/biped3.urdf"       # relative to the repository root
+    leg_length_m: float = 1.0            # r
+    leg_mass_kg: float = 5.0             # m, lumped at r/2
+    hip_mass_kg: float = 15.0            # M_H
+    torso_mass_kg: float = 10.0          # M_T
+    torso_length_m: float = 0.5          # l, hip to torso mass
+    leg_inertia_kgm2: float = 0.0        # about the leg's mass centre (0 = lumped, the paper)
+    torso_inertia_kgm2: float = 0.0
+    gravity_m_s2: float = 9.81
+    control_hz: float = 100.0            # torques are held between control updates
+    analytic_dt_s: float = 0.001         # RK4 step of the analytic model
+    pybullet_dt_s: float = 0.0005        # PyBullet time step (semi-implicit Euler: smaller)
+    torque_limit_nm: float = 150.0
+    init_stance_rad: float = -0.2        # post-impact start: θ1 = this, θ2 = −this
+    init_torso_rad: float = 0.0
+    init_stance_rate_rad_s: float = 1.2
+    init_swing_rate_rad_s: float = 0.0
+    init_torso_rate_rad_s: float = 0.0
+    init_jitter_rad: float = 0.03        # uniform ± on θ1 (θ2 mirrors it) and θ3, per seed
+    init_jitter_rad_s: float = 0.15      # uniform ± on each rate, per seed
+    max_steps: int = 30                  # walking steps per episode
+    max_step_s: float = 2.0              # a step lasting longer counts as a fall (stalled)
+    min_step_rad: float = 0.05           # heel strike needs θ1 > this and θ2 < −this
+    fall_torso_rad: float = 1.0          # |θ3| beyond this is a fall
+    fall_leg_rad: float = 1.2            # |θ1| beyond this is a fall (hip near the ground)
+
+    def __post_init__(self) -> None:
+        if self.model not in MODELS:
+            raise ValueError(f"Biped3Config.model={self.model!r} is not valid; "
+                             f"valid: {', '.join(MODELS)}")
+        for name, high in (("leg_length_m", 5.0), ("torso_length_m", 5.0), ("leg_mass_kg", 500.0),
+                           ("hip_mass_kg", 500.0), ("torso_mass_kg", 500.0),
+                           ("gravity_m_s2", 100.0), ("control_hz", 10000.0),
+                           ("torque_limit_nm", 1e5), ("max_step_s", 60.0),
+                           ("fall_torso_rad", math.pi), ("fall_leg_rad", math.pi / 2)):
+            check_range(self, name, 0.0, high, low_open=True)
+        for name in ("leg_inertia_kgm2", "torso_inertia_kgm2"):
+            check_range(self, name, 0.0, 100.0)
+        period = 1.0 / self.control_hz
+        for name in ("analytic_dt_s", "pybullet_dt_s"):
+            check_range(self, name, 0.0, period, low_open=True)
+            ratio = period / getattr(self, name)
+            if abs(ratio - round(ratio)) > 1e-6:
+                raise ValueError(f"Biped3Config.{name}={getattr(self, name)!r} must divide the "
+                                 f"control period 1/control_hz={period:g} s")
+        for name in ("init_stance_rad", "init_torso_rad"):
+            check_range(self, name, -1.0, 1.0)
+        for name in ("init_stance_rate_rad_s", "init_swing_rate_rad_s", "init_torso_rate_rad_s"):
+            check_range(self, name, -10.0, 10.0)
+        check_range(self, "init_jitter_rad", 0.0, 0.5)
+        check_range(self, "init_jitter_rad_s", 0.0, 5.0)
+        check_range(self, "max_steps", 1, 100000)
+        if not isinstance(self.max_steps, int):
+            raise ValueError(f"Biped3Config.max_steps={self.max_steps!r} must be an integer")
+        check_range(self, "min_step_rad", 0.0, 1.0)
+
+    @property
+    def params(self) -> am.BipedParams:
+        return am.BipedParams(r=self.leg_length_m, m=self.leg_mass_kg, m_hip=self.hip_mass_kg,
+                              m_torso=self.torso_mass_kg, l=self.torso_length_m,
+                              leg_inertia=self.leg_inertia_kgm2,
+                              torso_inertia=self.torso_inertia_kgm2, g=self.gravity_m_s2)
+
+    def initial_state(self, seed: int | None) -> np.ndarray:
+        """The seeded start: nominal post-impact state plus uniform jitter (none if seed is None)."""
+        th1, th3 = self.init_stance_rad, self.init_torso_rad
+        rates = np.array([self.init_stance_rate_rad_s, self.init_swing_rate_rad_s,
+                          self.init_torso_rate_rad_s])
+        if seed is not None:
+            rng = np.random.default_rng(seed)
+            th1 += rng.uniform(-1, 1) * self.init_jitter_rad
+            th3 += rng.uniform(-1, 1) * self.init_jitter_rad
+            rates = rates + rng.uniform(-1, 1, 3) * self.init_jitter_rad_s
+        return np.concatenate([[th1, -th1, th3], rates])
+
+
+class Biped3Robot:
+    """Common episode bookkeeping: Gymnasium-like reset/step, heel strikes, falls."""
+
+    def __init__(self, cfg: Biped3Config) -> None:
+        self.cfg = cfg
+        self.p = cfg.params
+        self.state = np.zeros(6)
+        self.time_s = 0.0
+        self.step_time_s = 0.0
+        self.steps = 0
+        self.stance_foot_x = 0.0
+
+    def reset(self, seed: int | None = None, state: np.ndarray | None = None) -> np.ndarray:
+        """Start an episode from cfg.initial_state(seed), or from an explicit state."""
+        x = self.cfg.initial_state(seed) if state is None else np.asarray(state, dtype=float)
+        self.time_s = self.step_time_s = 0.0
+        self.steps = 0
+        self.stance_foot_x = 0.0
+        self._set_state(x)
+        return self.state.copy()
+
+    def step(self, torques: np.ndarray) -> tuple[np.ndarray, bool]:
+        """Hold the (clipped) torques for one control period, or until heel strike."""
+        u = np.clip(np.asarray(torques, dtype=float), -self.cfg.torque_limit_nm,
+                    self.cfg.torque_limit_nm)
+        impact = self._advance(u, 1.0 / self.cfg.control_hz)
+        if impact:
+            self.steps += 1
+            self.step_time_s = 0.0
+        return self.state.copy(), impact
+
+    @property
+    def fallen(self) -> bool:
+        """Torso or stance leg past its limit, a stalled step, or a diverged simulation."""
+        th = self.state
+        return bool(not np.all(np.isfinite(th)) or abs(th[0]) > self.cfg.fall_leg_rad
+                    or abs(th[2]) > self.cfg.fall_torso_rad
+                    or self.step_time_s > self.cfg.max_step_s)
+
+    def _strike(self, h_prev: float, h: float, th: np.ndarray) -> bool:
+        """Swing foot comes down to the ground ahead of the hip, the stance leg past min_step_rad.
+
+        h also crosses zero when the legs pass each other at mid-stance (θ1 = θ2); requiring
+        θ2 < −min_step_rad keeps that from counting as a step.
+        """
+        return h_prev > 0.0 >= h and th[0] > self.cfg.min_step_rad \
+            and th[1] < -self.cfg.min_step_rad
+
+    def close(self) -> None:
+        """Release resources (nothing for the analytic model)."""
+
+    def _set_state(self, x: np.ndarray) -> None:
+        raise NotImplementedError
+
+    def _advance(self, u: np.ndarray, duration: float) -> bool:
+        raise NotImplementedError
+
+
+class AnalyticBiped3(Biped3Robot):
+    """Eq. 1-4 with RK4; heel strike located within a step by linear interpolation."""
+
+    def _set_state(self, x: np.ndarray) -> None:
+        self.state = x.copy()
+
+    def _advance(self, u: np.ndarray, duration: float) -> bool:
+        dt = self.cfg.analytic_dt_s
+        x = self.state
+        h_prev = am.swing_foot_height(self.p, x[:3])
+        for _ in range(round(duration / dt)):
+            x_new = am.rk4_step(self.p, x, u, dt)
+            h = am.swing_foot_height(self.p, x_new[:3])
+            if self._strike(h_prev, h, x_new[:3]):
+                frac = h_prev / (h_prev - h)
+                x_new = am.rk4_step(self.p, x, u, frac * dt)
+                self._tick(frac * dt)
+                self.stance_foot_x += self.p.r * (math.sin(x_new[0]) - math.sin(x_new[1]))
+                self.state, _ = am.impact_map(self.p, x_new)
+                return True
+            x, h_prev = x_new, h
+            self._tick(dt)
+        self.state = x
+        return False
+
+    def _tick(self, dt: float) -> None:
+        self.time_s += dt
+        self.step_time_s += dt
+
+
+class PyBulletBiped3(Biped3Robot):
+    """urdf/biped3.urdf in a PyBullet DIRECT client, held in the sagittal plane by its joints."""
+
+    _JOINTS = ("slide_x", "slide_z", "torso_pitch", "hip_a", "hip_b")
+
+    def __init__(self, cfg: Biped3Config) -> None:
+        import pybullet
+        from pybullet_utils.bullet_client import BulletClient
+
+        super().__init__(cfg)
+        path = REPO_ROOT / cfg.urdf
+        if not path.is_file():
+            raise FileNotFoundError(f"biped3 URDF not found: {path}")
+        self._pb = pybullet
+        self.client = BulletClient(connection_mode=pybullet.DIRECT)
+        c = self.client
+        c.setGravity(0.0, 0.0, -cfg.gravity_m_s2)
+        c.setTimeStep(cfg.pybullet_dt_s)
+        self.body = c.loadURDF(str(path), useFixedBase=True,
+                               flags=pybullet.URDF_USE_INERTIA_FROM_FILE)
+        index = {c.getJointInfo(self.body, j)[1].decode(): j for j in range(c.getNumJoints(self.body))}
+        missing = [n for n in self._JOINTS + ("ankle_a", "ankle_b") if n not in index]
+        if missing:
+            raise ValueError(f"{path} lacks joints {missing}")
+        self._q = [index[n] for n in self._JOINTS]
+        self._foot = {"a": index["ankle_a"], "b": index["ankle_b"]}
+        self._hip_joint = {"a": index["hip_a"], "b": index["hip_b"]}
+        self._check_geometry(path, index)
+        for j in range(-1, c.getNumJoints(self.body)):
+            c.changeDynamics(self.body, j, linearDamping=0.0, angularDamping=0.0, jointDamping=0.0)
+        tiny = [1e-9, 1e-9, 1e-9]  # the hip point does not rotate; its inertia is irrelevant
+        c.changeDynamics(self.body, index["slide_z"], mass=cfg.hip_mass_kg, localInertiaDiagonal=tiny)
+        c.changeDynamics(self.body, index["torso_pitch"], mass=cfg.torso_mass_kg,
+                         localInertiaDiagonal=[cfg.torso_inertia_kgm2] * 3)
+        for leg in ("a", "b"):
+            c.changeDynamics(self.body, index[f"hip_{leg}"], mass=cfg.leg_mass_kg,
+                             localInertiaDiagonal=[cfg.leg_inertia_kgm2] * 3)
+        c.setJointMotorControlArray(self.body, list(range(c.getNumJoints(self.body))),
+                                    pybullet.VELOCITY_CONTROL,
+                                    forces=[0.0] * c.getNumJoints(self.body))
+        self.stance = "a"
+        self._pivot: int | None = None
+
+    def _check_geometry(self, path: Path, index: dict[str, int]) -> None:
+        """Lengths are baked into the URDF; refuse a config that disagrees with it."""
+        c, r, l = self.client, self.cfg.leg_length_m, self.cfg.torso_length_m
+        leg_com = -c.getDynamicsInfo(self.body, index["hip_a"])[3][2]
+        # Joint frames are given relative to the parent's inertial frame.
+        found = {"leg_length_m": leg_com - c.getJointInfo(self.body, index["ankle_a"])[14][2],
+                 "torso_length_m": c.getDynamicsInfo(self.body, index["torso_pitch"])[3][2]}
+        for name, want in (("leg_length_m", r), ("torso_length_m", l)):
+            if abs(found[name] - want) > 1e-9:
+                raise ValueError(f"Biped3Config.{name}={want!r} disagrees with {path} "
+                                 f"({found[name]:g}); model=pybullet needs the URDF's value")
+        if abs(leg_com - 0.5 * r) > 1e-9:
+            raise ValueError(f"{path}: leg mass must sit at mid-leg, found {leg_com:g} m")
+
+    def _legs(self) -> tuple[str, str]:
+        return (self.stance, "b" if self.stance == "a" else "a")
+
+    def _read(self) -> tuple[np.ndarray, np.ndarray]:
+        """(paper-label state, hip position (x, z))."""
+        js = self.client.getJointStates(self.body, self._q)
+        q = [s[0] for s in js]
+        v = [s[1] for s in js]
+        leg = {"a": 3, "b": 4}
+        st, sw = self._legs()
+        th = [q[2] + q[leg[st]], q[2] + q[leg[sw]], q[2]]
+        dth = [v[2] + v[leg[st]], v[2] + v[leg[sw]], v[2]]
+        return np.array(th + dth), np.array([q[0], q[1]])
+
+    def _pin(self, leg: str, at: np.ndarray) -> None:
+        """Make `leg`'s foot the pivot at world point `at` (x, z)."""
+        c = self.client
+        if self._pivot is not None:
+            c.removeConstraint(self._pivot)
+        self._pivot = c.createConstraint(self.body, self._foot[leg], -1, -1,
+                                         self._pb.JOINT_POINT2POINT, [0, 0, 0], [0, 0, 0],
+                                         [float(at[0]), 0.0, float(at[1])])
+        c.changeConstraint(self._pivot, maxForce=1e9)
+        self.stance = leg
+
+    def _set_state(self, x: np.ndarray) -> None:
+        c, r = self.client, self.p.r
+        th, w = x[:3], x[3:]
+        hip = (r * math.sin(th[0]), r * math.cos(th[0]))
+        dhip = (r * math.cos(th[0]) * w[0], -r * math.sin(th[0]) * w[0])
+        values = [(hip[0], dhip[0]), (hip[1], dhip[1]), (th[2], w[2]),
+                  (th[0] - th[2], w[0] - w[2]), (th[1] - th[2], w[1] - w[2])]
+        for j, (qj, vj) in zip(self._q, values):
+            c.resetJointState(self.body, j, qj, vj)
+        self.stance = "a"
+        self._pin("a", np.zeros(2))
+        self.state, _ = self._read()
+
+    def _apply(self, u: np.ndarray) -> None:
+        st, sw = self._legs()
+        self.client.setJointMotorControlArray(
+            self.body, [self._hip_joint[st], self._hip_joint[sw]], self._pb.TORQUE_CONTROL,
+            forces=[float(u[0]), float(u[1])])
+
+    def _advance(self, u: np.ndarray, duration: float) -> bool:
+        dt, r = self.cfg.pybullet_dt_s, self.p.r
+        x, hip = self._read()
+        h_prev = hip[1] - r * math.cos(x[1])
+        for _ in range(round(duration / dt)):
+            self._apply(u)
+            self.client.stepSimulation()
+            self.time_s += dt
+            self.step_time_s += dt
+            x, hip = self._read()
+            h = hip[1] - r * math.cos(x[1])
+            if self._strike(h_prev, h, x[:3]):
+                foot = hip - r * np.array([math.sin(x[1]), math.cos(x[1])])
+                self.stance_foot_x = float(foot[0])
+                self._pin(self._legs()[1], foot)
+                self._apply(u)  # one more step lets the constraint solver deliver the impulse
+                self.client.stepSimulation()
+                self.time_s += dt
+                self.state, _ = self._read()
+                return True
+            h_prev = h
+        self.state = x
+        return False
+
+    def close(self) -> None:
+        if self.client is not None:
+            self.client.disconnect()
+            self.client = None
+
+
+def make_biped3(cfg: Biped3Config) -> Biped3Robot:
+    """The implementation cfg.model names."""
+    return AnalyticBiped3(cfg) if cfg.model == "analytic" else PyBulletBiped3(cfg)

@@ -1,0 +1,119 @@
+"""Known answers for the 3-link biped: analytic model (eq. 1-4) against itself and PyBullet."""
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+
+from cpgexp.robots import biped3_analytic as am
+from cpgexp.robots.biped3 import Biped3Config, PyBulletBiped3, make_biped3
+
+P = Biped3Config().params
+
+
+def _run(cfg: Biped3Config, x0: np.ndarray, u: np.ndarray, periods: int) -> np.ndarray:
+    robot = make_biped3(cfg)
+    try:
+        robot.reset(state=x0)
+        for _ in range(periods):
+            x, impact = robot.step(u)
+            assert not impact
+        return x
+    finally:
+        robot.close()
+
+
+def test_equations_are_consistent():
+    """Closed-form θ̈ equals M⁻¹(Bu − Cθ̇ − G); Ṁ − 2C is skew (a property of Lagrange's C)."""
+    x = np.array([-0.2, 0.3, 0.1, 1.0, -0.5, 0.3])
+    u = np.array([3.0, -2.0])
+    th, dth = x[:3], x[3:]
+    expected = np.linalg.solve(am.mass_matrix(P, th),
+                               am.B @ u - am.coriolis_matrix(P, th, dth) @ dth - am.gravity_vector(P, th))
+    assert np.allclose(am.accelerations(P, x, u), expected, atol=1e-12)
+    eps = 1e-6
+    mdot = (am.mass_matrix(P, th + eps * dth) - am.mass_matrix(P, th - eps * dth)) / (2 * eps)
+    n = mdot - 2 * am.coriolis_matrix(P, th, dth)
+    assert np.abs(n + n.T).max() < 1e-8
+
+
+def test_zero_torque_conserves_energy_and_falls_forward():
+    """Unpowered, from rest leaning forward: energy constant, stance leg and torso fall forward."""
+    x = np.array([0.05, -0.05, 0.05, 0.0, 0.0, 0.0])
+    e0 = am.energy(P, x)
+    for _ in range(400):
+        x = am.rk4_step(P, x, np.zeros(2), 1e-3)
+    assert abs(am.energy(P, x) - e0) < 1e-6
+    assert x[0] > 0.1 and x[3] > 0.3
+
+
+def test_impact_map_conserves_angular_momentum_about_new_stance_foot():
+    rng = np.random.default_rng(0)
+    for _ in range(20):
+        a = rng.uniform(0.1, 0.4)
+        x = np.array([a, -a, rng.uniform(-0.3, 0.3), *rng.uniform(-2, 2, 3)])
+        x[3] = abs(x[3]) + 0.3  # moving forward, as at a heel strike
+        new_foot = am.points(P, x[:3])["swing_foot"]
+        assert abs(new_foot[1]) < 1e-12
+        h_before = am.angular_momentum(P, x, new_foot)
+        x_plus, impulse = am.impact_map(P, x)
+        h_after = am.angular_momentum(P, x_plus, np.zeros(2))  # new stance foot at the origin
+        assert h_after == pytest.approx(h_before, rel=1e-9, abs=1e-9)
+        assert np.allclose(x_plus[:3], x[[1, 0, 2]])  # positions continuous, legs swapped
+    # A non-trivial map: the swing leg's momentum is not simply relabelled.
+    assert not np.allclose(x_plus[3:], x[[4, 3, 5]])
+
+
+@pytest.mark.parametrize("u", [(0.0, 0.0), (8.0, -5.0)])
+def test_swing_phase_pybullet_matches_analytic(u):
+    """Same start and torques, 0.3 s of swing: agree within 0.01 rad and 0.01 rad/s.
+
+    The gap is PyBullet's first-order integrator (it halves with the time step); zero torque
+    is 'the legs fall under gravity the way the analytic model says'.
+    """
+    x0 = np.array([-0.1, 0.3, 0.05, 0.8, -1.5, 0.2])
+    cfg = Biped3Config(max_step_s=10.0)
+    xa = _run(cfg, x0, np.array(u), 30)
+    xb = _run(dataclasses.replace(cfg, model="pybullet"), x0, np.array(u), 30)
+    assert np.abs(xa - x0).max() > 0.2  # it really moved
+    assert np.abs(xa - xb).max() < 0.01
+
+
+def test_pybullet_heel_strike_matches_impact_map():
+    """PyBullet's pivot swap delivers the rigid impact (eq. 3-4) within a few percent."""
+    x0 = np.array([-0.18, 0.18, 0.1, 1.1, 0.8, 0.3])
+    out = {}
+    for model in ("analytic", "pybullet"):
+        robot = make_biped3(Biped3Config(model=model))
+        robot.reset(state=x0)
+        impact, x = False, x0
+        while not impact:
+            q2 = -200 * (x[1] + 0.2) - 20 * x[4]
+            q3 = -500 * (x[2] - 0.1) - 60 * x[5]
+            x, impact = robot.step(np.array([-q3 - q2, q2]))
+        out[model] = x
+        robot.close()
+    assert out["analytic"][0] < -0.1
+    assert np.abs(out["analytic"] - out["pybullet"]).max() < 0.03
+
+
+def test_config_validation_names_field_and_range():
+    with pytest.raises(ValueError, match=r"control_hz.*valid"):
+        Biped3Config(control_hz=-5.0)
+    with pytest.raises(ValueError, match=r"model.*analytic, pybullet"):
+        Biped3Config(model="mujoco")
+    with pytest.raises(ValueError, match="analytic_dt_s"):
+        Biped3Config(analytic_dt_s=0.003)
+
+
+def test_missing_urdf_names_path():
+    with pytest.raises(FileNotFoundError, match="nope.urdf"):
+        PyBulletBiped3(Biped3Config(model="pybullet", urdf="urdf/nope.urdf"))
+
+
+def test_seeded_reset_is_reproducible():
+    robot = make_biped3(Biped3Config())
+    a, b, c = robot.reset(3), robot.reset(3), robot.reset(4)
+    assert np.array_equal(a, b) and not np.array_equal(a, c)
+    assert a[1] == -a[0] and math.isfinite(a.sum())
