@@ -301,6 +301,40 @@ def prc(overrides: Optional[list[str]] = OverridesArg,
     console.print(f"figure: {out}")
 
 
+@app.command()
+def bench(overrides: Optional[list[str]] = OverridesArg, out: Optional[Path] = OutOpt,
+          trials: int = typer.Option(6, "--trials", help="full trials per worker for the scaling figures"),
+          memory_trials: int = typer.Option(200, "--memory-trials",
+                                            help="consecutive trials for the RSS growth figure")) -> None:
+    """Throughput, scaling and memory of the default trial; writes bench.csv (metric,value)."""
+    import csv
+
+    from cpgexp.bench import run_bench
+
+    if trials < 1 or memory_trials < 1:
+        fail(f"--trials {trials} / --memory-trials {memory_trials}: must be at least 1")
+    load_config(overrides)
+    try:
+        folder = new_run_dir("bench", out, "bench")
+    except ResultsError as exc:
+        fail(str(exc))
+    with console.status("bench") as status:
+        figures = run_bench(list(overrides or []), trials, memory_trials,
+                            on_stage=lambda name: status.update(f"bench: {name}"))
+    with (folder / "bench.csv").open("w", newline="") as f:
+        writer = csv.writer(f)
+        writer.writerow(["metric", "value"])
+        for metric, value in figures.items():
+            writer.writerow([metric, f"{value:.6g}"])
+    table = Table(title="cpgexp bench", header_style="bold")
+    table.add_column("metric")
+    table.add_column("value", justify="right")
+    for metric, value in figures.items():
+        table.add_row(metric, f"{value:.4g}")
+    console.print(table)
+    console.print(f"results: {folder / 'bench.csv'}")
+
+
 LEARNERS = {  # learner -> (module, the robot it learns on)
     "cpg_actor_critic": ("cpgexp.learning.cpg_actor_critic", "looper"),
     "nnrl": ("cpgexp.learning.nnrl", "biped3"),

@@ -14,7 +14,7 @@ import hashlib
 import json
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Optional
 
 from omegaconf import DictConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
@@ -47,11 +47,20 @@ def check_range(obj: Any, name: str, low: float | None = None, high: float | Non
 # --------------------------------------------------------------------------- robot
 @dataclass
 class QuadrupedConfig:
-    """Lilibot-like quadruped and its motor mapping θ = α o + β (eq. 3), radians."""
+    """Lilibot-like quadruped and its motor mapping θ = α o + β (eq. 3), radians.
+
+    With `stance_phase_deg` set, the map is designed from the foot path instead (stance
+    centred at that CPG phase, `stride_m`, `lift_m`, `stance_depth_m`; cpgexp.gait_design)
+    and the explicit gains and offsets are not used.
+    """
 
     name: str = "quadruped"
     urdf: str = "urdf/quadruped.urdf"
     hip1_rad: float = 0.0
+    stance_phase_deg: Optional[float] = None
+    stride_m: float = 0.047
+    lift_m: float = 0.02
+    stance_depth_m: float = 0.134
     front_hip2_gain: float = 0.0
     front_hip2_offset: float = 0.0
     front_knee_gain: float = 0.0
@@ -71,6 +80,11 @@ class QuadrupedConfig:
     release_height_m: float = 0.02
 
     def __post_init__(self) -> None:
+        if self.stance_phase_deg is not None:
+            check_range(self, "stance_phase_deg", -360.0, 360.0)
+        check_range(self, "stride_m", 0.0, 0.12, low_open=True)
+        check_range(self, "lift_m", 0.0, 0.06)
+        check_range(self, "stance_depth_m", 0.05, 0.155)
         check_range(self, "max_torque_nm", 0.0, 50.0, low_open=True)
         check_range(self, "max_speed_rad_s", 0.0, 100.0, low_open=True)
         check_range(self, "position_gain", 0.0, 10.0, low_open=True)
@@ -162,6 +176,7 @@ class SimConfig:
     control_hz: float = 60.0
     physics_substeps: int = 4
     solver_iterations: int = 50
+    grf_every_substep: bool = True
     hold_updates: int = 270
     duration_s: float = 40.0
     cpg_jitter: float = 0.0

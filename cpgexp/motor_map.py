@@ -9,7 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from cpgexp.config import LEGS, QuadrupedConfig
+from cpgexp.config import LEGS, QuadrupedConfig, resolve_path
+from cpgexp.gait_design import design_map, leg_lengths
 
 FRONT = np.array([leg.endswith("F") for leg in LEGS])
 
@@ -19,6 +20,15 @@ class MotorMap:
         def per_leg(front: float, hind: float) -> np.ndarray:
             return np.where(FRONT, front, hind)
 
+        if robot.stance_phase_deg is not None:  # all legs share the designed map
+            lengths = leg_lengths(resolve_path(robot.urdf))
+            hip_gain, hip_offset, knee_gain, knee_offset = design_map(
+                robot.stance_phase_deg, robot.stride_m, robot.lift_m, robot.stance_depth_m,
+                *lengths)
+            self.gain = np.vstack((per_leg(hip_gain, hip_gain), per_leg(knee_gain, knee_gain)))
+            self.offset = np.vstack((per_leg(hip_offset, hip_offset),
+                                     per_leg(knee_offset, knee_offset)))
+            return
         self.gain = np.vstack((per_leg(robot.front_hip2_gain, robot.hind_hip2_gain),
                                per_leg(robot.front_knee_gain, robot.hind_knee_gain)))
         self.offset = np.vstack((per_leg(robot.front_hip2_offset, robot.hind_hip2_offset),

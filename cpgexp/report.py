@@ -17,21 +17,36 @@ def _numeric(values: pd.Series) -> bool:
     return pd.to_numeric(values, errors="coerce").notna().all()
 
 
-def sweep_figure(summary: pd.DataFrame, key: str, path: Path) -> Path:
-    """Fig. 4/5 style: T (mean ± std over successful trials) and success rate vs a swept value."""
+def sweep_figure(summary: pd.DataFrame, key: str, path: Path, hue: list[str] | None = None,
+                 tolerance: float = 0.6) -> Path:
+    """Fig. 4/5 style against a swept value: T (mean ± std over successful trials) and success
+    rate above; the distance of the final phase differences to the target gait below, so a
+    sweep where nothing succeeds still shows how close it came. One line per `hue` group."""
     data = summary.copy()
     data[key] = pd.to_numeric(data[key])
-    data = data.sort_values(key)
-    fig, ax = plt.subplots(figsize=(6.4, 3.6))
-    ax.errorbar(data[key], data["T_mean"], yerr=data["T_std"].fillna(0), fmt="o", color="tab:green",
-                capsize=3, label="convergence time T (successful trials)")
-    ax.set_xlabel(key)
-    ax.set_ylabel("T [s]", color="tab:green")
-    twin = ax.twinx()
-    twin.plot(data[key], 100 * data["success_rate"], "s-", color="tab:blue", label="success rate")
-    twin.set_ylabel("success rate [%]", color="tab:blue")
+    groups = list(data.groupby(hue, sort=True)) if hue else [((), data)]
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(6.6, 5.6), sharex=True)
+    twin = top.twinx()
+    for i, (name, part) in enumerate(groups):
+        part = part.sort_values(key)
+        label = " ".join(str(v) for v in (name if isinstance(name, tuple) else (name,)))
+        color = f"C{i}"
+        top.errorbar(part[key], part["T_mean"], yerr=part["T_std"].fillna(0), fmt="o",
+                     color=color, capsize=3, label=f"T {label}".strip())
+        twin.plot(part[key], 100 * part["success_rate"], "s--", color=color, alpha=0.6,
+                  label=f"success {label}".strip())
+        bottom.errorbar(part[key], part["target_distance_mean"],
+                        yerr=part["target_distance_std"].fillna(0), fmt="o-", color=color,
+                        capsize=3, label=label or None)
+    top.set_ylabel("T [s] (dots)")
+    twin.set_ylabel("success rate [%] (squares)")
     twin.set_ylim(-5, 105)
-    ax.set_title(f"{int(data['n'].iloc[0])} trials per value")
+    top.set_title(f"{int(data['n'].iloc[0])} trials per point")
+    bottom.axhline(tolerance, color="red", linestyle=":", linewidth=0.8)
+    bottom.set_ylabel("distance to target gait [rad]")
+    bottom.set_xlabel(key)
+    if hue:
+        bottom.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
@@ -98,12 +113,12 @@ def draw_study(folder: Path) -> list[Path]:
     trials = pd.read_csv(folder / "trials.csv")
     meta = OmegaConf.load(folder / "study.yaml") if (folder / "study.yaml").exists() else {}
     drawn = []
-    for key in meta.get("swept", []):
+    swept = list(meta.get("swept", []))
+    for key in swept:
         if key in summary and _numeric(summary[key]) and summary[key].nunique() > 1:
-            others = [k for k in meta.get("swept", []) if k != key]
-            if not others:
-                name = key.replace(".", "_")
-                drawn.append(sweep_figure(summary, key, figures / f"sweep_{name}.png"))
+            others = [k for k in swept if k != key]
+            name = key.replace(".", "_")
+            drawn.append(sweep_figure(summary, key, figures / f"sweep_{name}.png", others or None))
     if {"pm", "pr"} <= set(trials["feedback"]) and trials["scenario"].nunique() > 1:
         for metric, label in BOX_METRICS.items():
             drawn.append(comparison_figure(trials, metric, label, figures / f"box_{metric}.png"))

@@ -126,6 +126,8 @@ def summarise(trials: pd.DataFrame, swept: list[str]) -> pd.DataFrame:
         row.update(_stats(ok["phase_deviation"], "phase_deviation"))
         row.update(_stats(ok["cot"], "cot"))
         row.update(_stats(ok["speed_mps"], "speed"))
+        # how far every finished trial ended from the target gait: informative when none succeed
+        row.update(_stats(group["target_distance_rad"], "target_distance"))
         rows.append(row)
     return pd.DataFrame(rows)
 

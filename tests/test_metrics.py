@@ -72,3 +72,4 @@ def test_mechanical_power_counts_negative_work():
 def test_nearest_gait():
     assert metrics.nearest_gait(np.array([3.0, 3.1, 0.2]))[0] == "trot"
     assert metrics.nearest_gait(np.array([1.5, 1.5, 1.5]))[0] == "none"
+

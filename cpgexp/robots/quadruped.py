@@ -2,8 +2,10 @@
 
 One control update = `physics_substeps` physics steps. Per update the world returns what a
 real robot's sensors would give: the GRF of each foot (normal contact force with the
-ground, averaged over the substeps because single-substep contact forces spike), and the
-measured torque and velocity of every joint.
+ground; averaged over every substep, or sampled at the update's last substep like a force
+sensor read at the control rate, which is enough once the foot pads are compliant and the
+contact force no longer spikes between substeps), and the measured torque and velocity of
+every joint.
 """
 
 from __future__ import annotations
@@ -75,6 +77,16 @@ class QuadrupedWorld:
             self._locked[leg, 1:] = True  # hip2 and knee of that leg
         if scenario.payload_kg > 0:
             self._add_payload(scenario.payload_kg, scenario.payload_offset_x_m)
+        # BulletClient builds a new partial on every attribute access: bind the per-update
+        # calls once (a tenth of the controller's cost otherwise)
+        self._step_simulation = c.stepSimulation
+        self._contact_points = c.getContactPoints
+        self._motor_control = c.setJointMotorControlArray
+        self._joint_states = c.getJointStates
+        self._base_pose = c.getBasePositionAndOrientation
+        self._euler = c.getEulerFromQuaternion
+        self._gains = ([robot.position_gain] * len(self.joint_list),
+                       [robot.velocity_gain] * len(self.joint_list))
 
     @property
     def total_mass(self) -> float:
@@ -125,40 +137,41 @@ class QuadrupedWorld:
 
         Joints locked by the scenario keep `locked_pose` (2, K) with a stiff, strong motor.
         """
-        c, robot = self.client, self.robot_cfg
+        robot = self.robot_cfg
         targets = self._targets(hip2_knee)
         forces = np.full(targets.shape, robot.max_torque_nm)
         if locked_pose is not None and self._locked.any():
             locked_targets = self._targets(locked_pose)
             targets = np.where(self._locked, locked_targets, targets)
             forces = np.where(self._locked, 100.0, forces)
-        c.setJointMotorControlArray(
+        self._motor_control(
             self.body, self.joint_list, pybullet.POSITION_CONTROL,
-            targetPositions=targets.ravel().tolist(),
-            forces=forces.ravel().tolist(),
-            positionGains=[robot.position_gain] * len(self.joint_list),
-            velocityGains=[robot.velocity_gain] * len(self.joint_list),
+            targetPositions=targets.ravel().tolist(), forces=forces.ravel().tolist(),
+            positionGains=self._gains[0], velocityGains=self._gains[1],
         )
-        grf = np.zeros(len(LEGS))
-        for _ in range(self.sim.physics_substeps):
-            c.stepSimulation()
-            grf += self._foot_forces()
-        grf /= self.sim.physics_substeps
-        states = c.getJointStates(self.body, self.joint_list)
-        position, orientation = c.getBasePositionAndOrientation(self.body)
+        contacts: list[tuple[int, float]] = []  # (link, normal force) of the sampled substeps
+        substeps = self.sim.physics_substeps
+        sample_every = 1 if self.sim.grf_every_substep else substeps
+        for substep in range(1, substeps + 1):
+            self._step_simulation()
+            if substep % sample_every == 0:
+                contacts.extend((p[3], p[9]) for p in self._contact_points(self.body, self.plane))
+        grf = self._foot_forces(contacts) / (substeps // sample_every)
+        states = self._joint_states(self.body, self.joint_list)
+        position, orientation = self._base_pose(self.body)
         return Observation(
             grf=grf,
             joint_torque=np.array([s[3] for s in states]),
             joint_velocity=np.array([s[1] for s in states]),
             base_position=np.array(position),
-            base_rpy=np.array(c.getEulerFromQuaternion(orientation)),
+            base_rpy=np.array(self._euler(orientation)),
         )
 
-    def _foot_forces(self) -> np.ndarray:
-        points = self.client.getContactPoints(bodyA=self.body, bodyB=self.plane)
-        if not points:
+    def _foot_forces(self, contacts: list[tuple[int, float]]) -> np.ndarray:
+        """Summed normal force per leg of (link, force) pairs; contacts off the feet ignored."""
+        if not contacts:
             return np.zeros(len(LEGS))
-        contact = np.array([(p[3], p[9]) for p in points])
+        contact = np.array(contacts)
         legs = self._leg_of_link[contact[:, 0].astype(int) + 1]
         on_foot = legs >= 0
         return np.bincount(legs[on_foot], weights=contact[on_foot, 1], minlength=len(LEGS))
