@@ -112,11 +112,13 @@ def test_summary_and_tests_on_a_synthetic_table():
         "convergence_time_s": [6.0, 7.0, 8.0, 9.0, 1.0, 1.5, 2.0, 3.0],
         "phase_deviation": [2.0, 2.1, 2.2, 1.0, 1.0, 1.1, 1.2, 1.0],
         "cot": [0.8, 0.9, 1.0, 2.0, 1.2, 1.3, 1.4, 2.0], "speed_mps": [0.1] * 8,
+        "target_distance_rad": [0.2, 0.3, 0.4, 1.0, 0.1, 0.2, 0.3, 2.0],
     })
     summary = summarise(table, [])
     pm = summary[summary["feedback"] == "pm"].iloc[0]
     assert pm["n"] == 4 and pm["success_rate"] == pytest.approx(0.75)
     assert pm["T_mean"] == pytest.approx(7.0) and pm["T_median"] == pytest.approx(7.0)
+    assert pm["target_distance_mean"] == pytest.approx(0.475)  # over all trials, not successes
     tests = pm_vs_pr_tests(table).iloc[0]
     assert tests["convergence_time_s_n_pm"] == 3 and tests["convergence_time_s_n_pr"] == 3
     assert tests["convergence_time_s_u"] == pytest.approx(9.0)  # every PM T exceeds every PR T
