@@ -62,12 +62,23 @@ def _cell(value: object) -> object:
     return value
 
 
+def drop_partial_last_line(path: Path) -> None:
+    """A study killed mid-write (SIGKILL, power loss) can leave half a row: cut it off, so the
+    table stays valid and a resume reruns that trial."""
+    if not path.exists() or path.stat().st_size == 0:
+        return
+    data = path.read_bytes()
+    if not data.endswith(b"\n"):
+        path.write_bytes(data[: data.rfind(b"\n") + 1])
+
+
 class TrialTable:
     """trials.csv with a fixed header; each row is flushed to disk as soon as it is added."""
 
     def __init__(self, path: Path, columns: list[str]) -> None:
         self.path = path
         self.columns = columns
+        drop_partial_last_line(path)
         new = not path.exists() or path.stat().st_size == 0
         self._file = path.open("a", newline="")
         self._writer = csv.DictWriter(self._file, fieldnames=columns, extrasaction="ignore")

@@ -91,8 +91,11 @@ def run_spec(spec: dict) -> dict:
 
 def done_keys(trials_csv: Path) -> set[str]:
     """Trial keys already in a table: a resumed study runs only the others."""
+    from cpgexp.results import drop_partial_last_line
+
     if not trials_csv.exists():
         return set()
+    drop_partial_last_line(trials_csv)
     with trials_csv.open(newline="") as f:
         return {row["trial_key"] for row in csv.DictReader(f) if row.get("trial_key")}
 

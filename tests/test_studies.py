@@ -72,9 +72,9 @@ def test_resume_runs_only_missing_keys(tmp_path):
             *SHORT]
     assert runner.invoke(app, args).exit_code == 0
     full = rows(out)
-    # simulate a study killed after two trials: keep the header and the first two rows
+    # simulate a study killed after two trials, in the middle of writing the third row
     lines = (out / "trials.csv").read_text().splitlines(keepends=True)
-    (out / "trials.csv").write_text("".join(lines[:3]))
+    (out / "trials.csv").write_text("".join(lines[:3]) + lines[3][:20])
     result = runner.invoke(app, ["sweep", "--resume", str(out)])
     assert result.exit_code == 0, result.output
     resumed = rows(out)

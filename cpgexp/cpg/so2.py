@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from cpgexp.cpg import period_from_zero_crossings
+
 
 def so2_weights(mi: float, diagonal: float = 1.4, base: float = 0.18) -> np.ndarray:
     """W = [[d, base+MI], [-(base+MI), d]], as in the authors' controller code.
@@ -73,11 +75,4 @@ def measure_period(weights: np.ndarray, bias: float, updates: int = 4000) -> tup
     trace = np.empty(updates)
     for n in range(updates):
         trace[n] = osc.step()[0, 0]
-    tail = trace[updates // 2 :]
-    rising = np.flatnonzero((tail[:-1] < 0.0) & (tail[1:] >= 0.0))
-    if rising.size < 2:
-        return float("nan"), float(np.max(np.abs(tail)))
-    # sub-update precision: interpolate each crossing linearly
-    frac = -tail[rising] / (tail[rising + 1] - tail[rising])
-    crossings = rising + frac
-    return float(np.mean(np.diff(crossings))), float(np.max(np.abs(tail)))
+    return period_from_zero_crossings(trace)

@@ -1,0 +1,218 @@
+"""PyBullet world with the looper-like robot of urdf/looper.urdf (Makino et al.).
+
+The robot moves only by alternating clamps: with the tail pads pressed, expanding the body
+pushes the head forward; with the head pads pressed, contracting it pulls the tail after.
+Pressing a pad lifts that end off its wheels and holds it by the pad's friction; otherwise
+every link rolls on passive wheels, so an unclamped body just oscillates about its centre
+of mass. Which direction the robot goes is therefore set entirely by the phase of the two
+leg oscillators relative to the body oscillator, which is what the learner tunes.
+
+`LooperWorld.step` takes the three binary actuator commands of the paper's experiment
+(body, front legs, hind legs), holds them for one control period of `physics_substeps`
+physics steps and returns what the simulator measures: positions and velocities of the
+centre, head and tail links (paper x_1, x_2, x_3).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pybullet
+from pybullet_utils.bullet_client import BulletClient
+
+from cpgexp.config import check_range
+from cpgexp.robots import silenced_stdio
+
+URDF_PATH = Path(__file__).resolve().parents[2] / "urdf" / "looper.urdf"
+
+BODY_JOINTS = ("body_front", "body_rear")
+FRONT_PAD_JOINTS = ("head_pad_left", "head_pad_right")
+HIND_PAD_JOINTS = ("tail_pad_left", "tail_pad_right")
+LINK_JOINTS = {"head": "body_front", "tail": "body_rear"}  # the base link is the centre
+GRAVITY = 9.81
+WHEEL_RADIUS_M = 0.03  # as in the URDF: the axle height when resting on the wheels
+
+
+@dataclass
+class LooperConfig:
+    """Physical and timing parameters of the looper world.
+
+    Lengths are strokes of the URDF's prismatic joints: each body actuator spans 0.13 m
+    plus its extension (0.18 m at the full 0.05 m stroke); a pad pressed by `pad_press_m`
+    reaches `pad_press_m - 0.005` m below the wheels' contact line.
+    """
+
+    name: str = "looper"
+    link_mass_kg: float = 0.30
+    body_stroke_m: float = 0.05
+    body_force_n: float = 10.0
+    body_speed_mps: float = 0.1
+    pad_press_m: float = 0.02
+    pad_force_n: float = 20.0
+    pad_speed_mps: float = 0.1
+    pad_friction: float = 1.0
+    wheel_friction: float = 0.8
+    wheel_rolling_friction: float = 0.001
+    ground_friction: float = 1.0
+    initial_extension_jitter: float = 1.0
+    control_hz: float = 20.0
+    physics_substeps: int = 8
+    episode_s: float = 45.0
+
+    def __post_init__(self) -> None:
+        check_range(self, "link_mass_kg", 0.05, 5.0)
+        check_range(self, "body_stroke_m", 0.005, 0.05)
+        check_range(self, "body_force_n", 0.1, 200.0)
+        check_range(self, "body_speed_mps", 0.001, 1.0)
+        check_range(self, "pad_press_m", 0.006, 0.02)
+        check_range(self, "pad_force_n", 0.1, 500.0)
+        check_range(self, "pad_speed_mps", 0.001, 1.0)
+        check_range(self, "pad_friction", 0.0, 5.0)
+        check_range(self, "wheel_friction", 0.0, 5.0)
+        check_range(self, "wheel_rolling_friction", 0.0, 0.1)
+        check_range(self, "ground_friction", 0.0, 5.0)
+        check_range(self, "initial_extension_jitter", 0.0, 1.0)
+        check_range(self, "control_hz", 1.0, 1000.0)
+        check_range(self, "physics_substeps", 1, 100)
+        check_range(self, "episode_s", 0.05, 3600.0)
+        if int(self.physics_substeps) != self.physics_substeps:
+            raise ValueError(f"robot.physics_substeps = {self.physics_substeps!r} must be an integer")
+
+    @property
+    def control_dt(self) -> float:
+        return 1.0 / self.control_hz
+
+    @property
+    def episode_steps(self) -> int:
+        return int(round(self.episode_s * self.control_hz))
+
+
+class LooperWorld:
+    """One PyBullet DIRECT client with a ground plane and the looper robot."""
+
+    def __init__(self, config: LooperConfig, urdf_path: Path = URDF_PATH) -> None:
+        if not Path(urdf_path).is_file():
+            raise FileNotFoundError(f"looper URDF not found: {urdf_path}")
+        self.config = config
+        self.urdf_path = Path(urdf_path)
+        with silenced_stdio():
+            self.client = BulletClient(connection_mode=pybullet.DIRECT)
+        self._build()
+        self.joints = {
+            self.client.getJointInfo(self.robot, j)[1].decode(): j
+            for j in range(self.client.getNumJoints(self.robot))
+        }
+        self.link_index = {link: self.joints[joint] for link, joint in LINK_JOINTS.items()}
+        self._configure_dynamics()
+        # centre-to-head distance at zero extension, read from the model (0.13 m)
+        info = self.client.getJointInfo(self.robot, self.joints["body_front"])
+        self.body_min_length_m = float(info[14][0])
+        self.time_s = 0.0
+
+    def _build(self) -> None:
+        """A fresh simulation: ground plane and robot, nothing cached from earlier episodes.
+
+        Rebuilding on every reset (a few ms) keeps an episode a function of its seed alone;
+        re-posing the old bodies would keep the solver's warm-started contacts.
+        """
+        cfg, c = self.config, self.client
+        c.resetSimulation()
+        c.setPhysicsEngineParameter(fixedTimeStep=cfg.control_dt / cfg.physics_substeps)
+        c.setGravity(0.0, 0.0, -GRAVITY)
+        plane = c.createCollisionShape(pybullet.GEOM_PLANE)
+        self.ground = c.createMultiBody(baseMass=0.0, baseCollisionShapeIndex=plane)
+        c.changeDynamics(self.ground, -1, lateralFriction=cfg.ground_friction)
+        start = (0.0, 0.0, WHEEL_RADIUS_M + 1e-4)
+        self.robot = c.loadURDF(str(self.urdf_path), basePosition=start)
+
+    @property
+    def mean_head_tail_length_m(self) -> float:
+        """l of eq. 5: head-to-tail distance at half stroke, the centre of the oscillation."""
+        return 2.0 * (self.body_min_length_m + 0.5 * self.config.body_stroke_m)
+
+    @property
+    def total_mass_kg(self) -> float:
+        links = range(-1, self.client.getNumJoints(self.robot))
+        return float(sum(self.client.getDynamicsInfo(self.robot, j)[0] for j in links))
+
+    def _configure_dynamics(self) -> None:
+        """Masses, friction and free wheels from the config; no artificial damping."""
+        cfg, c = self.config, self.client
+        for link in range(-1, c.getNumJoints(self.robot)):
+            c.changeDynamics(self.robot, link, linearDamping=0.0, angularDamping=0.0)
+        for link in (-1, self.link_index["head"], self.link_index["tail"]):
+            c.changeDynamics(self.robot, link, mass=cfg.link_mass_kg)
+        for name, j in self.joints.items():
+            if "wheel" in name:
+                c.changeDynamics(
+                    self.robot, j, lateralFriction=cfg.wheel_friction,
+                    rollingFriction=cfg.wheel_rolling_friction, spinningFriction=0.0,
+                )
+                c.setJointMotorControl2(self.robot, j, pybullet.VELOCITY_CONTROL, force=0.0)
+            elif "pad" in name:
+                c.changeDynamics(self.robot, j, lateralFriction=cfg.pad_friction)
+
+    def reset(self, seed: int) -> dict[str, np.ndarray | float]:
+        """Robot at rest on its wheels at the origin, pads up, body at a seeded extension."""
+        cfg, c = self.config, self.client
+        rng = np.random.default_rng(seed)
+        extension = cfg.body_stroke_m * (0.5 + cfg.initial_extension_jitter * (rng.random() - 0.5))
+        self._build()
+        self._configure_dynamics()
+        for name, j in self.joints.items():
+            c.resetJointState(self.robot, j, extension if name in BODY_JOINTS else 0.0, 0.0)
+        self.time_s = 0.0
+        self._command(np.array([extension / cfg.body_stroke_m, 0.0, 0.0]))
+        return self.observe()
+
+    def _command(self, commands: np.ndarray) -> None:
+        """Position targets: body at commands[0] of its stroke, pads at commands[1:] of theirs."""
+        cfg, c = self.config, self.client
+        groups = (
+            (BODY_JOINTS, commands[0] * cfg.body_stroke_m, cfg.body_force_n, cfg.body_speed_mps),
+            (FRONT_PAD_JOINTS, commands[1] * cfg.pad_press_m, cfg.pad_force_n, cfg.pad_speed_mps),
+            (HIND_PAD_JOINTS, commands[2] * cfg.pad_press_m, cfg.pad_force_n, cfg.pad_speed_mps),
+        )
+        for names, target, force, speed in groups:
+            for name in names:
+                c.setJointMotorControl2(
+                    self.robot, self.joints[name], pybullet.POSITION_CONTROL,
+                    targetPosition=float(target), force=force, maxVelocity=speed,
+                )
+
+    def step(self, actuator_commands: np.ndarray) -> dict[str, np.ndarray | float]:
+        """Hold (tau_body, tau_front, tau_hind) in {0, 1} for one control period; observe."""
+        commands = np.asarray(actuator_commands, dtype=float)
+        if commands.shape != (3,):
+            raise ValueError(f"actuator_commands must have shape (3,), got {commands.shape}")
+        self._command(np.clip(commands, 0.0, 1.0))
+        for _ in range(self.config.physics_substeps):
+            self.client.stepSimulation()
+        self.time_s += self.config.control_dt
+        return self.observe()
+
+    def observe(self) -> dict[str, np.ndarray | float]:
+        """Measured world positions and velocities, rows in paper order (centre, head, tail)."""
+        c = self.client
+        centre_xyz, _ = c.getBasePositionAndOrientation(self.robot)
+        centre_velocity, _ = c.getBaseVelocity(self.robot)
+        xyz, velocity = [centre_xyz], [centre_velocity]
+        for name in LINK_JOINTS:
+            state = c.getLinkState(self.robot, self.link_index[name], computeLinkVelocity=1)
+            xyz.append(state[0])
+            velocity.append(state[6])
+        return {
+            "time_s": self.time_s,
+            "xyz": np.array(xyz, dtype=float),
+            "velocity": np.array(velocity, dtype=float),
+            "truncated": self.time_s >= self.config.episode_s - 0.5 * self.config.control_dt,
+        }
+
+    def close(self) -> None:
+        """Disconnect the client (safe to call twice)."""
+        if self.client is not None:
+            self.client.disconnect()
+            self.client = None
+

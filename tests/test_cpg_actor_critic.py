@@ -1,0 +1,139 @@
+"""Known answers for the CPG-actor-critic learner, and one quick training run end to end."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from cpgexp.learning.cpg_actor_critic import (
+    CpgActorCriticConfig,
+    actor_features,
+    basis_functions,
+    centred_moving_average,
+    compatible_features,
+    episode_reaching_fraction_of_plateau,
+    log_policy,
+    lstd_natural_gradient,
+    policy_mean,
+    train,
+)
+from cpgexp.robots.looper import LooperConfig
+
+
+def test_policy_mean_is_eq_5() -> None:
+    theta = np.array([1.0, 2.0, 3.0, 4.0, 5.0, 6.0])
+    features = actor_features(np.array([0.1, -0.2]), np.array([0.3, 0.4]))
+    np.testing.assert_allclose(policy_mean(theta, features), [0.1 - 0.4, 0.9 + 1.6, 1.5 + 2.4])
+
+
+def test_psi_equals_finite_differences_of_log_pi() -> None:
+    rng = np.random.default_rng(0)
+    sigma = 0.1
+    for _ in range(5):
+        theta = rng.normal(0.0, 0.5, 6)
+        features = actor_features(rng.normal(0, 0.05, 2), rng.normal(0, 0.5, 2))
+        u = policy_mean(theta, features) + rng.normal(0.0, sigma, 3)
+        h = 1e-6
+        numeric = np.array([
+            (log_policy(u, theta + h * e, features, sigma) - log_policy(u, theta - h * e, features, sigma)) / (2 * h)
+            for e in np.eye(6)
+        ])
+        np.testing.assert_allclose(compatible_features(u, theta, features, sigma), numeric, rtol=1e-5, atol=1e-6)
+
+
+def test_natural_gradient_points_at_the_optimum_of_a_linear_gaussian_problem() -> None:
+    """One-step problem: features f ~ N(0, I), reward −|u − μ_θ*(f)|².
+
+    J(θ) = −|θ − θ*|² − 3σ², Fisher F = I/σ², so the natural gradient is exactly
+    F⁻¹∇J = −2σ²(θ − θ*). With γ = 0 LSTD is least squares of r on [ψ, φ(s)]; the baseline
+    features (1, f_k²) soak up the parts of r that do not depend on the action.
+    """
+    rng = np.random.default_rng(3)
+    sigma, samples = 0.2, 20_000
+    theta, optimum = rng.normal(0, 1, 6), rng.normal(0, 1, 6)
+    features = rng.normal(0, 1, (samples, 6))
+    u = np.array([policy_mean(theta, f) for f in features]) + rng.normal(0, sigma, (samples, 3))
+    rewards = -np.sum((u - np.array([policy_mean(optimum, f) for f in features])) ** 2, axis=1)
+    psi = np.array([compatible_features(u[t], theta, features[t], sigma) for t in range(samples)])
+    phi = np.hstack([np.ones((samples, 1)), features**2])
+    w, _ = lstd_natural_gradient(psi, phi, np.zeros_like(phi), rewards, 0.0, 0.0, 0.0)
+    expected = -2 * sigma**2 * (theta - optimum)
+    cosine = w @ expected / (np.linalg.norm(w) * np.linalg.norm(expected))
+    assert cosine > 0.99
+    assert np.linalg.norm(w) == pytest.approx(np.linalg.norm(expected), rel=0.05)
+
+
+def test_lstd_recovers_the_discounted_value_of_a_deterministic_cycle() -> None:
+    """States 0 -> 1 -> 2 -> 0 with rewards (1, 0, 0): V = (1, γ², γ) / (1 − γ³)."""
+    gamma, laps = 0.9, 50
+    states = np.tile([0, 1, 2], laps)
+    phi = np.eye(3)[states]
+    phi_next = np.eye(3)[np.roll(states, -1)]
+    rewards = (states == 0).astype(float)
+    no_actions = np.zeros((states.size, 1))
+    for trace_decay in (0.0, 0.7):
+        _, v = lstd_natural_gradient(no_actions, phi, phi_next, rewards, gamma, trace_decay, 1e-9)
+        np.testing.assert_allclose(v, np.array([1.0, gamma**2, gamma]) / (1 - gamma**3), rtol=1e-4)
+
+
+def test_basis_functions_are_bumps_on_the_phase_differences() -> None:
+    omega = np.array([0.3, 0.3 + 2 * math.pi * 5 / 16, 0.3 + math.pi, 0.3 - 0.1])
+    phi = basis_functions(omega, 49, 3.0)
+    assert phi.shape == (49,)
+    assert phi[48] == 1.0
+    assert phi[0 * 16 + 4] == pytest.approx(1.0)  # i = 2, j = 5: centred on 2π·5/16
+    assert phi[1 * 16 + 7] == pytest.approx(1.0)  # i = 3, j = 8: centred on π
+    assert phi[1 * 16 + 15] == pytest.approx(math.exp(-6.0))  # opposite side of the circle
+    assert np.argmax(phi[32:48]) == 15  # i = 4: −0.1 is nearest the centre 2π (j = 16)
+
+
+def test_moving_average_and_plateau_episode() -> None:
+    np.testing.assert_allclose(centred_moving_average(np.array([0, 0, 3, 0, 0.0]), 3), [0, 1, 1, 1, 0])
+    ramp = np.concatenate([np.arange(11) / 10, np.ones(40)])
+    assert episode_reaching_fraction_of_plateau(ramp) == 10  # 0.9 reached at index 9
+    assert episode_reaching_fraction_of_plateau(-ramp) is None
+    assert episode_reaching_fraction_of_plateau(ramp[5:]) == 5  # counted from its own start
+
+
+def test_config_rejects_out_of_range_values() -> None:
+    with pytest.raises(ValueError, match=r"CpgActorCriticConfig\.noise_std.*valid"):
+        CpgActorCriticConfig(noise_std=0.0)
+    with pytest.raises(ValueError, match=r"learner\.basis_functions.*3k \+ 1"):
+        CpgActorCriticConfig(basis_functions=50)
+    with pytest.raises(ValueError, match=r"learner\.initial_theta"):
+        CpgActorCriticConfig(initial_theta=(0.0, 1.0))
+
+
+def test_quick_training_writes_every_file_and_repeats_exactly(tmp_path) -> None:
+    rows = []
+    summary = train(LooperConfig(), CpgActorCriticConfig(), 7, tmp_path / "a", quick=True,
+                    on_episode=lambda i, row: rows.append((i, row)))
+    out = tmp_path / "a"
+    for name in ("learning_curve.csv", "params.json", "evaluation.csv", "evaluation_x1.csv",
+                 "figures/learning_curve.png", "figures/x1_before_after.png"):
+        assert (out / name).is_file(), name
+    curve = pd.read_csv(out / "learning_curve.csv")
+    assert list(curve.columns) == ["episode", "mean_reward", "distance_m"] + [f"theta_{i}" for i in range(1, 7)]
+    assert [i for i, _ in rows] == list(range(len(curve)))
+    np.testing.assert_allclose(curve.iloc[0, 3:], CpgActorCriticConfig().initial_theta)
+    evaluation = pd.read_csv(out / "evaluation.csv")
+    assert sorted(evaluation["phase"].unique()) == ["after", "before"]
+    assert (evaluation.groupby("phase").size() >= 5).all()
+    params = json.loads((out / "params.json").read_text())
+    assert len(params["theta_learned"]) == 6 and params["learner"]["name"] == "cpg_actor_critic"
+    assert summary["quick"] is True
+
+    train(LooperConfig(), CpgActorCriticConfig(), 7, tmp_path / "b", quick=True)
+    for name in ("learning_curve.csv", "evaluation.csv"):
+        assert (out / name).read_text() == (tmp_path / "b" / name).read_text()
+    train(LooperConfig(), CpgActorCriticConfig(), 8, tmp_path / "c", quick=True)
+    assert (out / "learning_curve.csv").read_text() != (tmp_path / "c" / "learning_curve.csv").read_text()
+
+
+def test_learner_episode_may_not_exceed_the_world_time_limit(tmp_path) -> None:
+    with pytest.raises(ValueError, match="robot.episode_s"):
+        train(LooperConfig(episode_s=10.0), CpgActorCriticConfig(episode_s=20.0), 0, tmp_path)
