@@ -71,7 +71,7 @@ class QuadrupedConfig:
     hind_knee_offset: float = 0.0
     max_torque_nm: float = 4.1
     max_speed_rad_s: float = 4.8
-    position_gain: float = 0.3
+    servo_gain_per_s: float = 20.4
     velocity_gain: float = 1.0
     foot_friction: float = 0.8
     foot_stiffness_n_m: float = 0.0
@@ -87,7 +87,7 @@ class QuadrupedConfig:
         check_range(self, "stance_depth_m", 0.05, 0.155)
         check_range(self, "max_torque_nm", 0.0, 50.0, low_open=True)
         check_range(self, "max_speed_rad_s", 0.0, 100.0, low_open=True)
-        check_range(self, "position_gain", 0.0, 10.0, low_open=True)
+        check_range(self, "servo_gain_per_s", 0.0, 10000.0, low_open=True)
         check_range(self, "velocity_gain", 0.0, 10.0)
         check_range(self, "foot_friction", 0.0, 5.0)
         check_range(self, "foot_stiffness_n_m", 0.0, 1e7)

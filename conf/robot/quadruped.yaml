@@ -22,7 +22,8 @@ hind_knee_gain: ${.front_knee_gain}
 hind_knee_offset: ${.front_knee_offset}
 max_torque_nm: 4.1        # XM430-W350 stall torque at 12 V
 max_speed_rad_s: 4.8      # 46 rpm no-load
-position_gain: 0.085      # PyBullet POSITION_CONTROL gains: the servo's compliance
+servo_gain_per_s: 20.4    # servo stiffness: position-error correction rate, 1/s (PyBullet
+                          # positionGain = this / physics rate; 0.085 at 240 Hz)
 velocity_gain: 1.0
 foot_friction: 1.2         # rubber foot on a hard floor
 foot_stiffness_n_m: 10000.0 # a rubber foot pad (0 with 0 damping: PyBullet's rigid contact)

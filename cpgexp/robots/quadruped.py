@@ -85,7 +85,11 @@ class QuadrupedWorld:
         self._joint_states = c.getJointStates
         self._base_pose = c.getBasePositionAndOrientation
         self._euler = c.getEulerFromQuaternion
-        self._gains = ([robot.position_gain] * len(self.joint_list),
+        # PyBullet's positionGain corrects that fraction of the position error per physics
+        # step: scale it by the step so the servo's stiffness is a property of the servo,
+        # not of the time step (doubling the physics rate would otherwise stiffen it)
+        position_gain = robot.servo_gain_per_s / (sim.control_hz * sim.physics_substeps)
+        self._gains = ([position_gain] * len(self.joint_list),
                        [robot.velocity_gain] * len(self.joint_list))
 
     @property
