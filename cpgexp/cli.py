@@ -7,6 +7,7 @@ Every command takes Hydra-style overrides as trailing arguments, e.g.
 from __future__ import annotations
 
 import math
+import sys
 from pathlib import Path
 from typing import Optional
 
@@ -19,7 +20,9 @@ from cpgexp.results import ResultsError, TrialTable, columns_for, git_commit, ne
 
 app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
                   help="Reproducible CPG + sensory-feedback locomotion experiments in PyBullet.")
-console = Console()
+# logs and pipes get 120 columns (rich's 80 would abbreviate the summary tables); a real
+# terminal keeps its own width
+console = Console() if sys.stdout.isatty() else Console(width=120)
 errors = Console(stderr=True)
 
 QUICK = ["sim.duration_s=5", "sim.hold_updates=60"]
@@ -135,8 +138,8 @@ def run_study(command: str, overrides: list[str], trials: int | None, jobs: int 
 
     from omegaconf import OmegaConf
 
-    from cpgexp.executors import EXECUTORS, run_local, run_submitit
-    from cpgexp.studies import build_specs, done_keys, run_spec
+    from cpgexp.executors import EXECUTORS
+    from cpgexp.studies import build_specs, done_keys, trial_key
 
     if executor not in EXECUTORS:
         fail(f"--executor {executor!r} is unknown; valid: {', '.join(EXECUTORS)}")
@@ -170,12 +173,11 @@ def run_study(command: str, overrides: list[str], trials: int | None, jobs: int 
         (folder / STUDY_DIR_FILE).write_text(OmegaConf.to_yaml(OmegaConf.create(
             {"command": command, "overrides": overrides, "trials": trials, "swept": swept})))
         (folder / "config.yaml").write_text(OmegaConf.to_yaml(OmegaConf.create(specs[0].config)))
-    from cpgexp.studies import trial_key
     finished = done_keys(folder / "trials.csv")
     todo = [spec for spec in specs if trial_key(spec) not in finished]
     console.print(f"{command}: {len(specs)} trials ({len(specs) - len(todo)} already done), "
                   f"{jobs} {executor} worker(s) -> {folder}")
-    _run_with_progress(todo, swept, jobs, executor, folder, run_local, run_submitit, run_spec)
+    _run_with_progress(todo, swept, jobs, executor, folder)
     _summarise(folder, swept)
     return folder
 
@@ -186,9 +188,14 @@ def _hash(overrides: list[str], trials: int) -> str:
     return hashlib.sha1(repr((overrides, trials)).encode()).hexdigest()[:8]
 
 
-def _run_with_progress(todo, swept, jobs, executor, folder, run_local, run_submitit, run_spec) -> None:
+def _run_with_progress(todo: list, swept: list[str], jobs: int, executor: str,
+                       folder: Path) -> None:
+    """Run the pending trials, appending each row as it arrives, under a progress bar."""
     from rich.progress import (BarColumn, MofNCompleteColumn, Progress, TextColumn,
                                TimeElapsedColumn, TimeRemainingColumn)
+
+    from cpgexp.executors import run_local, run_submitit
+    from cpgexp.studies import run_spec
 
     if not todo:
         return
@@ -228,10 +235,18 @@ def _summarise(folder: Path, swept: list[str]) -> None:
     summary.to_csv(folder / "summary.csv", index=False)
     figures = draw_study(folder)
     table = Table(title=f"summary ({len(trials)} trials)", header_style="bold")
-    shown = [c for c in summary.columns if c in ("feedback", "feedback_param", "scenario", *swept,
-             "n", "success_rate", "T_mean", "T_median", "phase_deviation_mean", "cot_mean")]
+    headers = {"feedback": "fb", "feedback_param": "γ|F_t", "scenario": "scenario", "n": "n",
+               "success_rate": "success", "n_converged": "conv", "T_median": "T med [s]",
+               "phase_deviation_median": "φs med", "cot_mean": "COT", "speed_mean": "m/s",
+               "target_distance_mean": "Δtrot"}
+    headers.update({key: key.split(".")[-1] for key in swept if key not in headers})
+    swept = [k for k in swept if k not in ("feedback.gain", "feedback.threshold")]  # = γ|F_t
+    shown = [c for c in ["feedback", "feedback_param", "scenario", *swept, "n", "success_rate",
+                         "n_converged", "T_median", "phase_deviation_median", "cot_mean",
+                         "speed_mean", "target_distance_mean"] if c in summary.columns]
+    shown = list(dict.fromkeys(shown))
     for column in shown:
-        table.add_column(column, justify="right")
+        table.add_column(headers[column], justify="right")
     for _, r in summary.iterrows():
         table.add_row(*[_fmt(r[c]) for c in shown])
     console.print(table)

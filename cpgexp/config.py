@@ -278,8 +278,13 @@ class ExperimentConfig:
 
     def key(self) -> str:
         """Hash of the whole config including the seed: one trial's identity."""
-        text = json.dumps(self.to_dict(), sort_keys=True, default=str)
-        return hashlib.sha1(text.encode()).hexdigest()[:12]
+        return config_key(self.to_dict())
+
+
+def config_key(config: dict[str, Any]) -> str:
+    """The trial key of a config dictionary (as ExperimentConfig.to_dict gives it)."""
+    text = json.dumps(config, sort_keys=True, default=str)
+    return hashlib.sha1(text.encode()).hexdigest()[:12]
 
 
 def _one_line(exc: BaseException) -> str:

@@ -32,7 +32,7 @@ def sweep_figure(summary: pd.DataFrame, key: str, path: Path, hue: list[str] | N
         label = " ".join(str(v) for v in (name if isinstance(name, tuple) else (name,)))
         color = f"C{i}"
         top.errorbar(part[key], part["T_mean"], yerr=part["T_std"].fillna(0), fmt="o",
-                     color=color, capsize=3, label=f"T {label}".strip())
+                     color=color, capsize=3, label=f"T {label}".strip())  # converged trials
         twin.plot(part[key], 100 * part["success_rate"], "s--", color=color, alpha=0.6,
                   label=f"success {label}".strip())
         bottom.errorbar(part[key], part["target_distance_mean"],
@@ -59,8 +59,11 @@ BOX_METRICS = {"convergence_time_s": "convergence time T [s]",
 
 
 def comparison_figure(trials: pd.DataFrame, metric: str, label: str, path: Path) -> Path:
-    """Fig. 7-9 style: one box per (scenario, mechanism), PM beside PR; successful trials."""
-    ok = trials[trials["success"].astype(str).str.lower() == "true"]
+    """Fig. 7-9 style: one box per (scenario, mechanism), PM beside PR, over the trials the
+    metric is defined on (studies.metric_rows)."""
+    from cpgexp.studies import metric_rows
+
+    ok = metric_rows(trials, metric)
     scenarios = [s for s in SCENARIO_ORDER if s in set(trials["scenario"])] + \
         sorted(set(trials["scenario"]) - set(SCENARIO_ORDER))
     fig, ax = plt.subplots(figsize=(7, 3.6))
@@ -77,7 +80,7 @@ def comparison_figure(trials: pd.DataFrame, metric: str, label: str, path: Path)
                   [f"S{SCENARIO_ORDER.index(s) + 1} {s}" if s in SCENARIO_ORDER else s
                    for s in scenarios])
     ax.set_ylabel(label)
-    ax.set_title("PM (green) vs PR (orange), successful trials; dashed: mean")
+    ax.set_title("PM (green) vs PR (orange); dashed: mean")
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)

@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from cpgexp.config import ConfigError, compose, from_dict
+from cpgexp.config import ConfigError, compose, config_key, from_dict
 
 
 @dataclass
@@ -54,6 +54,8 @@ def parse_grid(overrides: list[str]) -> tuple[list[str], list[str], list[list[st
                 raise ConfigError(f"{text!r}: {exc}") from None
             if not options:
                 raise ConfigError(f"{text!r}: the sweep is empty (check range(start,stop,step))")
+            if override.is_range_sweep():  # float steps: 0.24000000000000002 -> 0.24
+                options = [o if "." not in o else repr(round(float(o), 10)) for o in options]
             keys.append(override.get_key_element())
             values.append(options)
         else:
@@ -76,7 +78,7 @@ def build_specs(overrides: list[str], trials: int, study: str, commit: str = "")
 
 
 def trial_key(spec: TrialSpec) -> str:
-    return from_dict(spec.config).key()
+    return config_key(spec.config)
 
 
 def run_spec(spec: dict) -> dict:
@@ -111,24 +113,34 @@ def _stats(values: pd.Series, prefix: str) -> dict:
 GROUP_COLUMNS = ["feedback", "feedback_param", "scenario"]
 
 
+def _truthy(values: pd.Series) -> pd.Series:
+    return values.astype(str).str.lower() == "true"
+
+
+def metric_rows(trials: pd.DataFrame, metric: str) -> pd.DataFrame:
+    """The trials a metric is defined on: T and φ^s on converged trials (eq. 15-16 need the
+    crossing), COT and speed on every trial that ran to the end upright (status ok)."""
+    if metric in ("convergence_time_s", "phase_deviation"):
+        return trials[_truthy(trials["converged"]) & (trials["status"] == "ok")]
+    return trials[trials["status"] == "ok"]
+
+
 def summarise(trials: pd.DataFrame, swept: list[str]) -> pd.DataFrame:
-    """Per grid point: n, success rate, and mean/std/median of T, φ^s, COT over the
-    successful trials (the formed gait is what those metrics describe)."""
+    """Per grid point: n, success rate, and mean/std/median of T, φ^s, COT and speed, each
+    over the trials it is defined on (metric_rows)."""
     groups = GROUP_COLUMNS + [k for k in swept if k not in GROUP_COLUMNS]
     rows = []
     for key, group in trials.groupby(groups, dropna=False, sort=True):
-        success = group["success"].astype(str).str.lower() == "true"
-        ok = group[success]
+        success = _truthy(group["success"])
         row = dict(zip(groups, key if isinstance(key, tuple) else (key,)))
         row.update({"n": len(group), "n_success": int(success.sum()),
                     "success_rate": float(success.mean()),
-                    "n_converged": int((group["converged"].astype(str).str.lower() == "true").sum()),
+                    "n_converged": int(_truthy(group["converged"]).sum()),
                     "n_fell": int((group["status"] == "fell").sum()),
                     "n_error": int(group["status"].isin(["error", "diverged"]).sum())})
-        row.update(_stats(ok["convergence_time_s"], "T"))
-        row.update(_stats(ok["phase_deviation"], "phase_deviation"))
-        row.update(_stats(ok["cot"], "cot"))
-        row.update(_stats(ok["speed_mps"], "speed"))
+        for metric, prefix in (("convergence_time_s", "T"), ("phase_deviation", "phase_deviation"),
+                               ("cot", "cot"), ("speed_mps", "speed")):
+            row.update(_stats(metric_rows(group, metric)[metric], prefix))
         # how far every finished trial ended from the target gait: informative when none succeed
         row.update(_stats(group["target_distance_rad"], "target_distance"))
         rows.append(row)
@@ -139,17 +151,18 @@ TESTED_METRICS = ("convergence_time_s", "phase_deviation", "cot")
 
 
 def pm_vs_pr_tests(trials: pd.DataFrame) -> pd.DataFrame:
-    """Per scenario, a two-sided Mann-Whitney U test of PM against PR for T, φ^s and COT
-    over the successful trials; n of each side and p are reported (NaN below 2 per side)."""
+    """Per scenario, a two-sided Mann-Whitney U test of PM against PR for T, φ^s and COT,
+    each over the trials it is defined on (metric_rows); n of each side and p are reported
+    (NaN below 2 per side)."""
     from scipy.stats import mannwhitneyu
 
-    success = trials["success"].astype(str).str.lower() == "true"
     rows = []
-    for scenario, group in trials[success].groupby("scenario", sort=False):
+    for scenario, group in trials.groupby("scenario", sort=False):
         row: dict = {"scenario": scenario}
         for metric in TESTED_METRICS:
-            pm = pd.to_numeric(group.loc[group["feedback"] == "pm", metric], errors="coerce").dropna()
-            pr = pd.to_numeric(group.loc[group["feedback"] == "pr", metric], errors="coerce").dropna()
+            defined = metric_rows(group, metric)
+            pm = pd.to_numeric(defined.loc[defined["feedback"] == "pm", metric], errors="coerce").dropna()
+            pr = pd.to_numeric(defined.loc[defined["feedback"] == "pr", metric], errors="coerce").dropna()
             enough = len(pm) >= 2 and len(pr) >= 2
             result = mannwhitneyu(pm, pr, alternative="two-sided") if enough else None
             row.update({f"{metric}_n_pm": len(pm), f"{metric}_n_pr": len(pr),

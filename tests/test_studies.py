@@ -117,9 +117,16 @@ def test_summary_and_tests_on_a_synthetic_table():
     summary = summarise(table, [])
     pm = summary[summary["feedback"] == "pm"].iloc[0]
     assert pm["n"] == 4 and pm["success_rate"] == pytest.approx(0.75)
-    assert pm["T_mean"] == pytest.approx(7.0) and pm["T_median"] == pytest.approx(7.0)
+    assert pm["T_mean"] == pytest.approx(7.5) and pm["T_median"] == pytest.approx(7.5)  # converged
+    pr = summary[summary["feedback"] == "pr"].iloc[0]
+    assert pr["T_mean"] == pytest.approx(1.5) and pr["cot_mean"] == pytest.approx(1.3)  # fell: out
     assert pm["target_distance_mean"] == pytest.approx(0.475)  # over all trials, not successes
     tests = pm_vs_pr_tests(table).iloc[0]
-    assert tests["convergence_time_s_n_pm"] == 3 and tests["convergence_time_s_n_pr"] == 3
-    assert tests["convergence_time_s_u"] == pytest.approx(9.0)  # every PM T exceeds every PR T
-    assert 0 < tests["convergence_time_s_p"] < 0.2
+    assert tests["convergence_time_s_n_pm"] == 4 and tests["convergence_time_s_n_pr"] == 3
+    assert tests["convergence_time_s_u"] == pytest.approx(12.0)  # every PM T exceeds every PR T
+    assert 0 < tests["convergence_time_s_p"] < 0.1
+
+
+def test_float_ranges_give_clean_values():
+    _, _, values = parse_grid(["feedback.gain=range(0,1.02,0.04)"])
+    assert len(values[0]) == 26 and values[0][6] == "0.24" and values[0][-1] == "1.0"

@@ -22,6 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from cpgexp.config import check_range
+from cpgexp.robots import silenced_stdio
 
 from cpgexp.robots import biped3_analytic as am
 
@@ -213,7 +214,8 @@ class PyBulletBiped3(Biped3Robot):
         if not path.is_file():
             raise FileNotFoundError(f"biped3 URDF not found: {path}")
         self._pb = pybullet
-        self.client = BulletClient(connection_mode=pybullet.DIRECT)
+        with silenced_stdio():
+            self.client = BulletClient(connection_mode=pybullet.DIRECT)
         c = self.client
         c.setGravity(0.0, 0.0, -cfg.gravity_m_s2)
         c.setTimeStep(cfg.pybullet_dt_s)
