@@ -147,7 +147,7 @@ def trace_figure(trace_path: Path, path: Path, stance_fraction: float = 0.1) -> 
     threshold = stance_fraction * np.percentile(grf, 95)
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(8, 5), sharex=True,
                                       gridspec_kw={"height_ratios": [1, 2]})
-    for k, leg in enumerate(legs):
+    for k in range(len(legs)):
         on = grf[:, k] > threshold
         top.fill_between(t, k - 0.4, k + 0.4, where=on, step="mid", color="black", linewidth=0)
     top.set_yticks(range(len(legs)), legs)
