@@ -48,6 +48,29 @@ def load_config(overrides: list[str] | None) -> ExperimentConfig:
     return cfg
 
 
+def load_saved_config(path: Path, overrides: list[str]) -> ExperimentConfig:
+    """A config.yaml written by an earlier run, validated as it stands."""
+    from omegaconf import OmegaConf
+
+    from cpgexp.config import from_dict
+
+    if overrides:
+        fail(f"--config {path} re-runs a saved config as it is; drop the overrides {overrides} "
+             "(or edit a copy of the file)")
+    if not path.is_file():
+        fail(f"--config {path}: file not found")
+    try:
+        cfg = from_dict(OmegaConf.to_container(OmegaConf.load(path), resolve=True))
+    except ConfigError as exc:
+        fail(f"--config {path}: {exc}")
+    except Exception as exc:  # not YAML, or not a mapping
+        fail(f"--config {path}: not a cpgexp config ({' '.join(str(exc).split())})")
+    urdf = getattr(cfg.robot, "urdf", None)
+    if urdf is not None:
+        check_urdf(urdf)
+    return cfg
+
+
 def check_urdf(urdf: str) -> None:
     if not resolve_path(urdf).is_file():
         fail(f"robot.urdf={urdf!r}: file not found ({resolve_path(urdf)})")
@@ -79,6 +102,8 @@ def run(
     trace: bool = typer.Option(False, "--trace", help="also save the per-update time series"),
     gui: bool = typer.Option(False, "--gui", help="open PyBullet's window"),
     quick: bool = typer.Option(False, "--quick", help="a 5 s trial after a short hold (smoke runs)"),
+    config: Optional[Path] = typer.Option(None, "--config",
+                                          help="re-run a saved config.yaml exactly (no overrides)"),
 ) -> None:
     """Run one trial, print its metrics and write trials.csv + config.yaml."""
     from cpgexp.trial import run_trial
@@ -86,7 +111,7 @@ def run(
     overrides = list(overrides or [])
     if quick:
         overrides = QUICK + overrides
-    cfg = load_config(overrides)
+    cfg = load_saved_config(config, overrides) if config is not None else load_config(overrides)
     try:
         folder = new_run_dir("run", out, cfg.key())
     except ResultsError as exc:

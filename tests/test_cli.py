@@ -66,3 +66,16 @@ def test_show_config_prints_the_composition():
     result = runner.invoke(app, ["show-config", "feedback=pr", "feedback.threshold=0.5"])
     assert result.exit_code == 0
     assert "threshold: 0.5" in result.output
+
+
+def test_a_saved_config_reruns_to_the_same_row(tmp_path):
+    first, again = tmp_path / "first", tmp_path / "again"
+    assert runner.invoke(app, ["run", "--quick", "--out", str(first), "seed=5",
+                               "feedback=pr"]).exit_code == 0
+    result = runner.invoke(app, ["run", "--out", str(again), "--config",
+                                 str(first / "config.yaml")])
+    assert result.exit_code == 0, result.output
+    strip = lambda row: {k: v for k, v in row.items() if k != "wall_s"}  # noqa: E731
+    assert strip(read_rows(first)[0]) == strip(read_rows(again)[0])
+    bad = runner.invoke(app, ["run", "--config", str(first / "config.yaml"), "seed=1"])
+    assert bad.exit_code == 2 and "drop the overrides" in bad.output
