@@ -42,9 +42,7 @@ def load_config(overrides: list[str] | None) -> ExperimentConfig:
         cfg = compose(overrides or [])
     except ConfigError as exc:
         fail(str(exc))
-    urdf = getattr(cfg.robot, "urdf", None)
-    if urdf is not None:
-        check_urdf(urdf)
+    check_robot_files(cfg)
     return cfg
 
 
@@ -65,10 +63,15 @@ def load_saved_config(path: Path, overrides: list[str]) -> ExperimentConfig:
         fail(f"--config {path}: {exc}")
     except Exception as exc:  # not YAML, or not a mapping
         fail(f"--config {path}: not a cpgexp config ({' '.join(str(exc).split())})")
+    check_robot_files(cfg)
+    return cfg
+
+
+def check_robot_files(cfg: ExperimentConfig) -> None:
+    """The robot's URDF must exist before anything is run or written."""
     urdf = getattr(cfg.robot, "urdf", None)
     if urdf is not None:
         check_urdf(urdf)
-    return cfg
 
 
 def check_urdf(urdf: str) -> None:

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import concurrent.futures as cf
 import multiprocessing
+import time
 from pathlib import Path
 from typing import Callable, Iterator, Sequence
 
@@ -48,8 +49,7 @@ def run_submitit(worker: Callable[[dict], dict], specs: Sequence[dict], jobs: in
     executor = submitit.AutoExecutor(folder=str(folder), cluster=cluster)
     executor.update_parameters(timeout_min=timeout_min, cpus_per_task=1)
     batches = [list(specs[i::jobs]) for i in range(min(jobs, len(specs)))]
-    handles = [executor.submit(_run_batch, worker, batch) for batch in batches]
-    pending = list(handles)
+    pending = [executor.submit(_run_batch, worker, batch) for batch in batches]
     try:
         while pending:
             done = [job for job in pending if job.done()]
@@ -57,7 +57,6 @@ def run_submitit(worker: Callable[[dict], dict], specs: Sequence[dict], jobs: in
                 pending.remove(job)
                 yield from job.result()
             if not done:
-                import time
                 time.sleep(0.2)
     finally:
         for job in pending:

@@ -69,7 +69,7 @@ def build_specs(overrides: list[str], trials: int, study: str, commit: str = "")
         raise ConfigError(f"--trials {trials}: must be at least 1")
     fixed, keys, values = parse_grid(overrides)
     specs: list[TrialSpec] = []
-    for point in itertools.product(*values) if keys else [()]:
+    for point in itertools.product(*values):  # no sweeps: one empty point
         swept = dict(zip(keys, point))
         base = compose(fixed + [f"{k}={v}" for k, v in swept.items()]).to_dict()
         for i in range(trials):  # seeds base.seed, base.seed+1, ...: only the seed differs
