@@ -9,10 +9,6 @@ defaults:
   - _self_
 
 seed: 0
-metrics:
-  window: 50              # N of eq. 12-13, updates
-  threshold: 0.7          # φ_t^std of eq. 15
-  printed_std: false      # true: eq. 13 as printed, (1/N)·sqrt(Σ...)
-  target_gait: trot       # trot | pace | bound | pronk
-  success_tolerance_rad: 0.6
-  last_s: 5.0             # the phase differences are averaged over the last seconds
+metrics:                  # defaults in cpgexp/config.py MetricsConfig (docs/metrics.md)
+  profile: authors        # authors | raw | printed
+  convergence: std        # std (eq. 15, the authors' method 1) | distance (their method 2)

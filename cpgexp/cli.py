@@ -89,10 +89,12 @@ def metrics_table(row: dict, title: str) -> Table:
     table = Table(title=title, show_header=True, header_style="bold")
     table.add_column("metric")
     table.add_column("value", justify="right")
-    for key in ("status", "error", "converged", "convergence_time_s", "success", "gait", "phi12",
-                "phi13", "phi14", "target_distance_rad", "phase_deviation", "cot", "distance_m",
+    for key in ("status", "error", "metrics_profile", "converged", "not_converged_why",
+                "convergence_time_s", "success", "gait", "phi12", "phi13", "phi14",
+                "target_distance_rad", "gait_load", "load_phase_RH", "load_phase_LF",
+                "load_phase_LH", "load_coherence", "phase_deviation", "cot", "distance_m",
                 "forward_m", "speed_mps", "wall_s"):
-        if key == "error" and not row.get(key):
+        if key in ("error", "not_converged_why") and not row.get(key):
             continue
         table.add_row(key, _fmt(row.get(key, "")))
     return table

@@ -194,22 +194,36 @@ class SimConfig:
 
 @dataclass
 class MetricsConfig:
-    window: int = 50
-    threshold: float = 0.7
-    printed_std: bool = False
-    target_gait: str = "trot"
-    success_tolerance_rad: float = 0.6
-    last_s: float = 5.0
+    """How T, φ^std, φ^s, success and the load-phase gait are measured (docs/metrics.md)."""
+
+    profile: str = "authors"  # authors | raw | printed
+    convergence: str = "std"  # std: φ^std crossing (eq. 15); distance: authors' method 2
+    window: int = 51  # samples of the trailing φ^std window (the authors' idx-50..idx)
+    threshold: float = 0.7  # φ_t^std of eq. 15
+    distance_threshold_rad: float = 1.4  # method 2's distance to the target gait
+    target_gait: str = "trot"  # trot | pace | bound | pronk
+    success_time_s: float = 20.0  # success needs T below this (the authors' rule)
+    success_tolerance_rad: float = 1.4  # and the last-seconds mean φ this close to the target
+    last_s: float = 5.0  # the phase differences are averaged over the last seconds
+    load_last_s: float = 20.0  # the load phases use the last seconds
+    load_tolerance_cycles: float = 0.1  # gait_load: per-leg distance to a reference gait
 
     def __post_init__(self) -> None:
-        from cpgexp.metrics import GAITS
+        from cpgexp.metrics import CONVERGENCE_METHODS, GAITS, PROFILES
 
+        for key, valid in (("profile", PROFILES), ("convergence", CONVERGENCE_METHODS),
+                           ("target_gait", tuple(GAITS))):
+            if getattr(self, key) not in valid:
+                raise ConfigError(f"metrics.{key}={getattr(self, key)!r} is unknown; "
+                                  f"valid: {', '.join(valid)}")
         check_range(self, "window", 2, 100000)
         check_range(self, "threshold", 0.0, 10.0, low_open=True)
+        check_range(self, "distance_threshold_rad", 0.0, 6.0, low_open=True)
+        check_range(self, "success_time_s", 0.0, 3600.0, low_open=True)
+        check_range(self, "success_tolerance_rad", 0.0, 6.0, low_open=True)
         check_range(self, "last_s", 0.0, 3600.0, low_open=True)
-        if self.target_gait not in GAITS:
-            raise ConfigError(f"metrics.target_gait={self.target_gait!r} is unknown; "
-                              f"valid: {', '.join(GAITS)}")
+        check_range(self, "load_last_s", 0.0, 3600.0, low_open=True)
+        check_range(self, "load_tolerance_cycles", 0.0, 0.5, low_open=True)
 
 
 def _learner_schemas() -> dict[str, type]:

@@ -1,7 +1,17 @@
 """Metrics of the PM/PR paper (eq. 11-17) as pure functions on arrays.
 
-Conventions (DESIGN.md §5): legs are ordered RF, RH, LF, LH; φ_1l is the angle between
-leg 1's CPG state and leg l's, in [0, π]; a trot is (φ12, φ13, φ14) = (π, π, 0).
+Conventions: legs are ordered RF, RH, LF, LH; φ_1l is the angle between leg 1's CPG state
+and leg l's, in [0, π]; a trot is (φ12, φ13, φ14) = (π, π, 0).
+
+Three metric profiles (docs/metrics.md):
+- `authors`: what the authors' analysis code computed the published numbers with: analysis
+  from the touch moment, an orbit-centre guard, Savitzky-Golay smoothing of each φ before the
+  windowed standard deviation, a > 0.7 → ≤ 0.7 crossing counted only if max φ^std > 0.8;
+- `raw`: the same windowed standard deviation without smoothing, from the release, as eq.
+  12-15 read literally;
+- `printed`: `raw` with eq. 13's printed (1/N)·sqrt(Σ...), which never reaches 0.7.
+Convergence by `std` (eq. 15, the authors' method 1) or by `distance` (their method 2: the
+smoothed distance of φ to the target gait first falling to 1.4 rad).
 """
 
 from __future__ import annotations
@@ -9,6 +19,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.signal import savgol_filter
+
+PROFILES = ("authors", "raw", "printed")
+CONVERGENCE_METHODS = ("std", "distance")
 
 GAITS: dict[str, tuple[float, float, float]] = {
     "trot": (np.pi, np.pi, 0.0),
@@ -16,6 +30,15 @@ GAITS: dict[str, tuple[float, float, float]] = {
     "bound": (np.pi, 0.0, np.pi),
     "pronk": (0.0, 0.0, 0.0),
 }
+
+# The authors' analysis constants (their P3 analysis script)
+SMOOTH_WINDOW = 91  # Savitzky-Golay window, samples
+SMOOTH_ORDER = 2
+TOUCH_LEGS = 2  # touch moment: this many legs above TOUCH_FRACTION of the body weight
+TOUCH_FRACTION = 0.2
+GUARD_SAMPLES = (500, 800)  # orbit-centre guard window, samples after the touch moment
+GUARD_OFFSET = 98.0 / 300.0  # largest allowed offset of an orbit's centre from the origin
+STALL_GUARD = 0.8  # a φ^std crossing counts only if max φ^std exceeds this
 
 
 def phase_differences(outputs: np.ndarray) -> np.ndarray:
@@ -28,13 +51,25 @@ def phase_differences(outputs: np.ndarray) -> np.ndarray:
     return np.arccos(np.clip(cosine, -1.0, 1.0))
 
 
-def windowed_std(values: np.ndarray, window: int = 50, printed_form: bool = False) -> np.ndarray:
-    """Trailing-window standard deviation of each column (eq. 12-13).
+def smooth(values: np.ndarray, window: int = SMOOTH_WINDOW, order: int = SMOOTH_ORDER) -> np.ndarray:
+    """Savitzky-Golay smoothing of each column (mode "nearest"), as the authors' analysis.
 
-    Over the last `window` samples (all samples so far while fewer exist). The paper prints
-    (1/N)·sqrt(Σ(x - mean)²), which is the standard deviation divided by sqrt(N) and never
-    reaches the 0.7 threshold; the default is the standard deviation sqrt(Σ(x - mean)²/N).
-    `printed_form=True` gives the printed expression.
+    A series shorter than the window is smoothed with the longest odd window it allows.
+    """
+    x = np.asarray(values, dtype=float)
+    n = x.shape[0]
+    window = min(window, n if n % 2 else n - 1)
+    if window <= order:
+        return x.copy()
+    return savgol_filter(x, window, order, axis=0, mode="nearest")
+
+
+def windowed_std(values: np.ndarray, window: int = 51, printed_form: bool = False) -> np.ndarray:
+    """Trailing-window population standard deviation of each column (eq. 12-13).
+
+    Over the last `window` samples, the current one included (all samples so far while fewer
+    exist). The paper prints (1/N)·sqrt(Σ(x - mean)²), the standard deviation divided by
+    sqrt(N), which never reaches the 0.7 threshold; `printed_form=True` gives that.
     """
     x = np.asarray(values, dtype=float)
     if x.ndim == 1:
@@ -53,19 +88,45 @@ def windowed_std(values: np.ndarray, window: int = 50, printed_form: bool = Fals
     return np.sqrt(sum_sq_dev / count)
 
 
-def phase_std_sum(phi: np.ndarray, window: int = 50, printed_form: bool = False) -> np.ndarray:
-    """φ^std(n) = Σ_l φ_1l^std(n) (eq. 14)."""
-    return windowed_std(phi, window, printed_form).sum(axis=1)
+def phase_std_sum(phi: np.ndarray, window: int = 51, profile: str = "authors") -> np.ndarray:
+    """φ^std(n) = Σ_l φ_1l^std(n) (eq. 14) under a metric profile."""
+    if profile == "authors":
+        phi = smooth(phi)
+    return windowed_std(phi, window, printed_form=profile == "printed").sum(axis=1)
 
 
-def convergence_index(phi_std: np.ndarray, threshold: float = 0.7) -> int | None:
-    """First update n with φ^std(n-1) >= threshold > φ^std(n) (eq. 15), or None."""
-    crossing = np.flatnonzero((phi_std[:-1] >= threshold) & (phi_std[1:] < threshold))
-    return int(crossing[0] + 1) if crossing.size else None
+def convergence_index(signal: np.ndarray, threshold: float = 0.7, strict: bool = True) -> int | None:
+    """First n where signal(n-1) > threshold ≥ signal(n) (the authors' crossing), or None.
+
+    `strict=False` is eq. 15 read as signal(n-1) ≥ threshold > signal(n).
+    """
+    before, now = signal[:-1], signal[1:]
+    crossed = (before > threshold) & (now <= threshold) if strict else (before >= threshold) & (now < threshold)
+    hits = np.flatnonzero(crossed)
+    return int(hits[0] + 1) if hits.size else None
+
+
+def touch_index(grf: np.ndarray, body_weight_n: float, legs: int = TOUCH_LEGS,
+                fraction: float = TOUCH_FRACTION) -> int | None:
+    """First sample where at least `legs` legs carry more than `fraction` of the body weight."""
+    loaded = np.sum(np.asarray(grf) > fraction * body_weight_n, axis=1) >= legs
+    hits = np.flatnonzero(loaded)
+    return int(hits[0]) if hits.size else None
+
+
+def orbit_offsets(outputs: np.ndarray, window: tuple[int, int] = GUARD_SAMPLES) -> np.ndarray:
+    """Distance of each CPG's orbit centre (mean (o1, o2) over `window`) from the origin.
+
+    NaN per CPG when the trace does not reach the window.
+    """
+    part = np.asarray(outputs)[window[0]:window[1]]
+    if len(part) == 0:
+        return np.full(outputs.shape[2], np.nan)
+    return np.linalg.norm(part.mean(axis=0), axis=0)
 
 
 def phase_deviation(phi_std: np.ndarray, start: int | None) -> float:
-    """φ^s = 1 / mean(φ^std) after convergence (eq. 16); NaN when never converged."""
+    """φ^s = 1 / mean(φ^std) from convergence on (eq. 16); NaN when never converged."""
     if start is None or start >= len(phi_std):
         return float("nan")
     mean = float(np.mean(phi_std[start:]))
@@ -94,32 +155,56 @@ def nearest_gait(mean_phi: np.ndarray, tolerance: float = 0.6) -> tuple[str, flo
     return (name if distances[name] <= tolerance else "none"), distances[name]
 
 
-def stance(grf: np.ndarray, threshold_n: float) -> np.ndarray:
-    """Boolean stance per sample and leg: GRF above a small force threshold."""
-    return np.asarray(grf) > threshold_n
-
-
 @dataclass(frozen=True)
 class GaitMetrics:
     converged: bool
-    convergence_time_s: float
+    convergence_time_s: float  # from the analysis start (touch moment or release)
     phase_deviation: float
     phi_mean_last: tuple[float, float, float]
     target_distance: float
     gait: str
+    start: int  # analysis start, samples after release (the touch moment under `authors`)
+    convergence_index: int | None  # samples after `start`
+    orbit_offset_max: float
+    why_not: str  # why a trial did not converge: "", "no touch", "orbit off centre", ...
 
 
-def gait_metrics(outputs: np.ndarray, rate_hz: float, target: str = "trot", window: int = 50,
-                 threshold: float = 0.7, last_s: float = 5.0, printed_form: bool = False,
-                 tolerance: float = 0.6) -> GaitMetrics:
-    """All phase metrics of one trial from its post-release CPG outputs (T, 2, K)."""
-    phi = phase_differences(outputs)
-    phi_std = phase_std_sum(phi, window, printed_form)
-    index = convergence_index(phi_std, threshold)
+def gait_metrics(outputs: np.ndarray, grf: np.ndarray, rate_hz: float, body_weight_n: float, *,
+                 profile: str = "authors", convergence: str = "std", target: str = "trot",
+                 window: int = 51, threshold: float = 0.7, distance_threshold: float = 1.4,
+                 last_s: float = 5.0, tolerance: float = 1.4) -> GaitMetrics:
+    """All phase metrics of one trial from its post-release CPG outputs (T, 2, K) and GRF (T, K)."""
+    phi_all = phase_differences(outputs)
     tail = max(1, int(round(last_s * rate_hz)))
-    mean_last = phi[-tail:].mean(axis=0)
+    mean_last = phi_all[-tail:].mean(axis=0)
+    goal = np.asarray(GAITS[target])
+    target_distance = float(np.linalg.norm(mean_last - goal))
     gait, _ = nearest_gait(mean_last, tolerance)
-    target_distance = float(np.linalg.norm(mean_last - np.asarray(GAITS[target])))
+
+    authors = profile == "authors"
+    start, why_not, offset = 0, "", float("nan")
+    if authors:
+        touch = touch_index(grf, body_weight_n)
+        start = touch if touch is not None else len(phi_all)
+        why_not = "" if touch is not None else "no touch"
+        offsets = orbit_offsets(outputs[start:])
+        offset = float(np.nanmax(offsets)) if np.isfinite(offsets).any() else float("nan")
+        if offset >= GUARD_OFFSET:
+            why_not = "orbit off centre"
+    phi = phi_all[start:]
+    phi_std = phase_std_sum(phi, window, profile) if len(phi) else np.zeros(0)
+    index = None
+    if not why_not and len(phi):
+        if convergence == "distance":
+            distance = np.linalg.norm(phi - goal, axis=1)
+            index = convergence_index(smooth(distance) if authors else distance,
+                                      distance_threshold, strict=authors)
+        elif not authors or phi_std.max() > STALL_GUARD:
+            index = convergence_index(phi_std, threshold, strict=authors)
+        else:
+            why_not = "phase std never above the stall guard"
+        if index is None and not why_not:
+            why_not = "no crossing"
     return GaitMetrics(
         converged=index is not None,
         convergence_time_s=index / rate_hz if index is not None else float("nan"),
@@ -127,4 +212,54 @@ def gait_metrics(outputs: np.ndarray, rate_hz: float, target: str = "trot", wind
         phi_mean_last=tuple(float(v) for v in mean_last),
         target_distance=target_distance,
         gait=gait,
+        start=start,
+        convergence_index=index,
+        orbit_offset_max=offset,
+        why_not=why_not,
     )
+
+
+# ----------------------------------------------------------------------------- load phases
+LOAD_GAITS: dict[str, tuple[float, float, float]] = {
+    name: tuple(p / (2 * np.pi) for p in phis) for name, phis in GAITS.items()
+}  # (RH, LF, LH) lag behind RF in cycles: a trot is (0.5, 0.5, 0)
+
+
+@dataclass(frozen=True)
+class LoadPhases:
+    phases: tuple[float, ...]  # lag of each leg's GRF fundamental behind RF's, cycles in [0, 1)
+    coherence: float  # mean share of each leg's GRF variance at the fundamental
+    gait: str  # nearest reference gait within the tolerance per leg, else "none"
+
+
+def load_phases(grf: np.ndarray, period_samples: float, tolerance: float = 0.1) -> LoadPhases:
+    """Gait identity from the legs' load waves, independent of the CPG metric (eq. 11).
+
+    The GRF of each leg (T, K) is projected on the fundamental at the CPG period over the
+    last whole number of periods. eq. 11's arccos is biased by orbit shape and folding; the
+    relative phases of the load waves are not.
+    """
+    grf = np.asarray(grf, dtype=float)
+    k = grf.shape[1]
+    undefined = LoadPhases((float("nan"),) * (k - 1), float("nan"), "none")
+    if not np.isfinite(period_samples) or period_samples < 2:
+        return undefined
+    cycles = int(len(grf) // period_samples)
+    if cycles < 1:
+        return undefined
+    part = grf[-int(round(cycles * period_samples)):]
+    part = part - part.mean(axis=0)
+    n = np.arange(len(part))
+    amplitude = np.exp(-2j * np.pi * n / period_samples) @ part  # (K,)
+    variance = np.mean(part * part, axis=0)
+    share = np.divide(2 * np.abs(amplitude) ** 2 / len(part) ** 2, variance,
+                      out=np.zeros(k), where=variance > 0)
+    if np.any(np.abs(amplitude) == 0):
+        return LoadPhases(undefined.phases, float(np.mean(share)), "none")
+    lag = np.mod((np.angle(amplitude[0]) - np.angle(amplitude[1:])) / (2 * np.pi), 1.0)
+    gait = "none"
+    for name, reference in LOAD_GAITS.items():
+        d = np.abs(np.mod(lag - np.asarray(reference) + 0.5, 1.0) - 0.5)
+        if np.all(d <= tolerance):
+            gait = name
+    return LoadPhases(tuple(float(v) for v in lag), float(np.mean(share)), gait)

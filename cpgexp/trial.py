@@ -17,7 +17,8 @@ from cpgexp.cpg.so2 import SO2Oscillators, limit_cycle_state, so2_weights
 from cpgexp.feedback import Feedback, NoFeedback
 from cpgexp.feedback.phase_modulation import PhaseModulation
 from cpgexp.feedback.phase_reset import PhaseReset
-from cpgexp.metrics import cost_of_transport, gait_metrics, mechanical_power
+from cpgexp.cpg import period_from_zero_crossings
+from cpgexp.metrics import cost_of_transport, gait_metrics, load_phases, mechanical_power
 from cpgexp.motor_map import MotorMap
 from cpgexp.robots.quadruped import GRAVITY, QuadrupedWorld
 from cpgexp.scenarios import GrfSensor
@@ -30,7 +31,8 @@ class Trace:
     rate_hz: float
     release: int
     cpg_outputs: np.ndarray  # (T, 2, 4)
-    grf: np.ndarray  # (T, 4) sensed, noise included
+    grf: np.ndarray  # (T, 4) sensed: noise and filter included, what the feedback sees
+    contact_force: np.ndarray  # (T, 4) physical foot force from the simulator
     joint_torque: np.ndarray  # (T, 12)
     joint_velocity: np.ndarray  # (T, 12)
     base_position: np.ndarray  # (T, 3)
@@ -80,8 +82,8 @@ def simulate(cfg: ExperimentConfig, gui: bool = False) -> tuple[Trace, dict]:
         hold = sim.hold_updates
         total = hold + int(round(sim.duration_s * sim.control_hz))
         trace = Trace(sim.control_hz, hold, np.empty((total, 2, 4)), np.empty((total, 4)),
-                      np.empty((total, 12)), np.empty((total, 12)), np.empty((total, 3)),
-                      np.empty((total, 3)))
+                      np.empty((total, 4)), np.empty((total, 12)), np.empty((total, 12)),
+                      np.empty((total, 3)), np.empty((total, 3)))
         for n in range(total):
             if n == hold:
                 world.release()
@@ -89,6 +91,7 @@ def simulate(cfg: ExperimentConfig, gui: bool = False) -> tuple[Trace, dict]:
             sensed = sensor(obs.grf)
             trace.cpg_outputs[n] = cpg.outputs
             trace.grf[n] = sensed
+            trace.contact_force[n] = obs.grf
             trace.joint_torque[n] = obs.joint_torque
             trace.joint_velocity[n] = obs.joint_velocity
             trace.base_position[n] = obs.base_position
@@ -109,27 +112,40 @@ def evaluate(cfg: ExperimentConfig, trace: Trace, facts: dict) -> dict:
     position = trace.base_position[after]
     if not (np.all(np.isfinite(outputs)) and np.all(np.isfinite(position))):
         return {"status": "diverged", "error": "non-finite state"}
-    gait = gait_metrics(outputs, trace.rate_hz, m.target_gait, m.window, m.threshold, m.last_s,
-                        m.printed_std, m.success_tolerance_rad)
+    force = trace.contact_force[after]
+    gait = gait_metrics(outputs, force, trace.rate_hz, facts["robot_mass"] * GRAVITY,
+                        profile=m.profile, convergence=m.convergence, target=m.target_gait,
+                        window=m.window, threshold=m.threshold,
+                        distance_threshold=m.distance_threshold_rad, last_s=m.last_s,
+                        tolerance=m.success_tolerance_rad)
     rpy = trace.base_rpy[after]
     upright = np.cos(rpy[:, 0]) * np.cos(rpy[:, 1])  # z-component of the body's up axis
     # fallen: body below half its standing height, or tipped more than 60° from upright
     fell = bool(np.min(position[:, 2]) < 0.5 * facts["standing_height"]
                 or np.min(upright) < np.cos(np.radians(60)))
     forward_m = float(position[-1, 0] - position[0, 0])
-    # COT over the formed locomotion: from convergence on, else the whole run
-    start = int(round(gait.convergence_time_s * trace.rate_hz)) if gait.converged else 0
+    # COT over the formed locomotion: from convergence on, else from the analysis start
+    start = gait.start + (gait.convergence_index or 0)
     distance = float(np.linalg.norm(position[-1, :2] - position[start, :2]))
     power = mechanical_power(trace.joint_torque[after][start:], trace.joint_velocity[after][start:])
     duration = (len(position) - start) / trace.rate_hz
     cot = cost_of_transport(power, 1.0 / trace.rate_hz, facts["total_mass"], distance, GRAVITY)
-    success = (gait.converged and gait.target_distance <= m.success_tolerance_rad
-               and not fell and forward_m > 0)
+    success = (gait.converged and gait.convergence_time_s < m.success_time_s
+               and gait.target_distance <= m.success_tolerance_rad and not fell and forward_m > 0)
+    recent = max(2, int(round(m.load_last_s * trace.rate_hz)))
+    periods = [period_from_zero_crossings(outputs[-recent:, 0, k], settle=0.0)[0]
+               for k in range(outputs.shape[2])]
+    period = float(np.nanmean(periods)) if np.isfinite(periods).any() else float("nan")
+    load = load_phases(force[-recent:], period, m.load_tolerance_cycles)
     return {
         "status": "fell" if fell else "ok",
         "error": "",
+        "metrics_profile": f"{m.profile}/{m.convergence}",
         "converged": gait.converged,
         "convergence_time_s": gait.convergence_time_s,
+        "not_converged_why": gait.why_not,
+        "touch_s": gait.start / trace.rate_hz,
+        "orbit_offset_max": gait.orbit_offset_max,
         "success": bool(success),
         "phase_deviation": gait.phase_deviation,
         "cot": cot,
@@ -141,6 +157,10 @@ def evaluate(cfg: ExperimentConfig, trace: Trace, facts: dict) -> dict:
         "phi14": gait.phi_mean_last[2],
         "target_distance_rad": gait.target_distance,
         "gait": gait.gait,
+        "cpg_period_s": period / trace.rate_hz,
+        **{f"load_phase_{leg}": v for leg, v in zip(LEGS[1:], load.phases)},
+        "load_coherence": load.coherence,
+        "gait_load": load.gait,
         # mean sensed GRF per leg over the last seconds: the paper's Fig. 10-11 distributions
         **{f"grf_{leg}": float(v) for leg, v in
            zip(LEGS, trace.grf[after][-int(round(m.last_s * trace.rate_hz)):].mean(axis=0))},

@@ -5,13 +5,14 @@ from __future__ import annotations
 import numpy as np
 
 
-def period_from_zero_crossings(trace: np.ndarray) -> tuple[float, float]:
-    """(period in samples, amplitude) of a free-running output after its transient.
+def period_from_zero_crossings(trace: np.ndarray, settle: float = 0.5) -> tuple[float, float]:
+    """(period in samples, amplitude) of an oscillating output after its transient.
 
-    Uses the second half of the trace: the mean spacing of rising zero crossings, each
-    located by linear interpolation between samples. NaN period if fewer than two crossings.
+    Skips the first `settle` fraction of the trace, then takes the mean spacing of rising zero
+    crossings, each located by linear interpolation between samples. NaN period if fewer than
+    two crossings.
     """
-    tail = np.asarray(trace)[len(trace) // 2 :]
+    tail = np.asarray(trace)[int(len(trace) * settle) :]
     amplitude = float(np.max(np.abs(tail)))
     rising = np.flatnonzero((tail[:-1] < 0.0) & (tail[1:] >= 0.0))
     if rising.size < 2:
