@@ -23,8 +23,8 @@ from cpgexp.studies import TrialSpec, run_spec
 def raw_steps_per_s(cfg: ExperimentConfig, steps: int = 2400) -> float:
     import numpy as np
 
-    from cpgexp.motor_map import MotorMap
-    from cpgexp.robots.quadruped import QuadrupedWorld
+    from cpgexp.quadruped.motor_map import MotorMap
+    from cpgexp.engines.pybullet import QuadrupedWorld
 
     world = QuadrupedWorld(cfg.robot, cfg.scenario, cfg.sim)
     try:

@@ -109,7 +109,7 @@ def run(
                                           help="re-run a saved config.yaml exactly (no overrides)"),
 ) -> None:
     """Run one trial, print its metrics and write trials.csv + config.yaml."""
-    from cpgexp.trial import run_trial
+    from cpgexp.quadruped.trial import run_trial
 
     overrides = list(overrides or [])
     if quick:
@@ -379,8 +379,8 @@ def bench(overrides: Optional[list[str]] = OverridesArg, out: Optional[Path] = O
 
 
 LEARNERS = {  # learner -> (module, the robot it learns on)
-    "cpg_actor_critic": ("cpgexp.learning.cpg_actor_critic", "looper"),
-    "nnrl": ("cpgexp.learning.nnrl", "biped3"),
+    "cpg_actor_critic": ("cpgexp.looper.cpg_actor_critic", "looper"),
+    "nnrl": ("cpgexp.biped3.nnrl", "biped3"),
 }
 
 

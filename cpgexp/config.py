@@ -50,7 +50,7 @@ class QuadrupedConfig:
     """Lilibot-like quadruped and its motor mapping θ = α o + β (eq. 3), radians.
 
     With `stance_phase_deg` set, the map is designed from the foot path instead (stance
-    centred at that CPG phase, `stride_m`, `lift_m`, `stance_depth_m`; cpgexp.gait_design)
+    centred at that CPG phase, `stride_m`, `lift_m`, `stance_depth_m`; cpgexp.quadruped.gait_design)
     and the explicit gains and offsets are not used.
     """
 
@@ -215,12 +215,12 @@ class MetricsConfig:
 def _learner_schemas() -> dict[str, type]:
     schemas: dict[str, type] = {"none": NoLearnerConfig}
     try:
-        from cpgexp.learning.cpg_actor_critic import CpgActorCriticConfig
+        from cpgexp.looper.cpg_actor_critic import CpgActorCriticConfig
         schemas["cpg_actor_critic"] = CpgActorCriticConfig
     except ImportError:
         pass
     try:
-        from cpgexp.learning.nnrl import NnrlConfig
+        from cpgexp.biped3.nnrl import NnrlConfig
         schemas["nnrl"] = NnrlConfig
     except ImportError:
         pass
@@ -230,12 +230,12 @@ def _learner_schemas() -> dict[str, type]:
 def _robot_schemas() -> dict[str, type]:
     schemas: dict[str, type] = {"quadruped": QuadrupedConfig}
     try:
-        from cpgexp.robots.looper import LooperConfig
+        from cpgexp.looper.world import LooperConfig
         schemas["looper"] = LooperConfig
     except ImportError:
         pass
     try:
-        from cpgexp.robots.biped3 import Biped3Config
+        from cpgexp.biped3.world import Biped3Config
         schemas["biped3"] = Biped3Config
     except ImportError:
         pass

@@ -83,7 +83,7 @@ def trial_key(spec: TrialSpec) -> str:
 
 def run_spec(spec: dict) -> dict:
     """Worker entry point: one trial, one row (plus its swept parameter columns)."""
-    from cpgexp.trial import run_trial
+    from cpgexp.quadruped.trial import run_trial
 
     cfg = from_dict(spec["config"])
     row, _ = run_trial(cfg, study=spec["study"], commit=spec["commit"])

@@ -6,8 +6,8 @@ import math
 import numpy as np
 import pytest
 
-from cpgexp.robots import biped3_analytic as am
-from cpgexp.robots.biped3 import Biped3Config, PyBulletBiped3, make_biped3
+from cpgexp.biped3 import analytic as am
+from cpgexp.biped3.world import Biped3Config, PyBulletBiped3, make_biped3
 
 P = Biped3Config().params
 

@@ -9,7 +9,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from cpgexp.learning.cpg_actor_critic import (
+from cpgexp.looper.cpg_actor_critic import (
     CpgActorCriticConfig,
     actor_features,
     basis_functions,
@@ -21,7 +21,7 @@ from cpgexp.learning.cpg_actor_critic import (
     policy_mean,
     train,
 )
-from cpgexp.robots.looper import LooperConfig
+from cpgexp.looper.world import LooperConfig
 
 
 def test_policy_mean_is_eq_5() -> None:

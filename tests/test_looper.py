@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from cpgexp.robots.looper import URDF_PATH, LooperConfig, LooperWorld
+from cpgexp.looper.world import URDF_PATH, LooperConfig, LooperWorld
 
 PERIOD_S = 2.475  # the CPG's limit-cycle period (tests/test_two_neuron.py)
 

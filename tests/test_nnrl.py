@@ -6,9 +6,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from cpgexp.learning.nnrl import MLP, NnrlConfig, pd_torques, train
-from cpgexp.robots.biped3 import Biped3Config
-from cpgexp.robots.biped3_analytic import B
+from cpgexp.biped3.nnrl import MLP, NnrlConfig, pd_torques, train
+from cpgexp.biped3.world import Biped3Config
+from cpgexp.biped3.analytic import B
 
 
 @pytest.mark.parametrize("out_tanh", [True, False])

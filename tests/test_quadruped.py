@@ -2,8 +2,8 @@ import numpy as np
 import pytest
 
 from cpgexp.config import compose
-from cpgexp.robots.quadruped import QuadrupedWorld
-from cpgexp.trial import simulate
+from cpgexp.engines.pybullet import QuadrupedWorld
+from cpgexp.quadruped.trial import simulate
 
 
 def test_urdf_mass_and_servo_limits():

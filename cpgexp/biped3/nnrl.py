@@ -49,8 +49,8 @@ import numpy as np
 
 from cpgexp.config import check_range
 
-from cpgexp.robots.biped3 import MODELS, Biped3Config, Biped3Robot, make_biped3
-from cpgexp.robots.biped3_analytic import points
+from cpgexp.biped3.world import MODELS, Biped3Config, Biped3Robot, make_biped3
+from cpgexp.biped3.analytic import points
 
 # Typical magnitudes of the post-impact state, so the nets see inputs of order one.
 STATE_SCALE = np.array([0.3, 0.3, 0.3, 1.0, 1.0, 1.0])

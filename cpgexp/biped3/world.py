@@ -22,9 +22,9 @@ from pathlib import Path
 import numpy as np
 
 from cpgexp.config import check_range
-from cpgexp.robots import silenced_stdio
+from cpgexp.engines.session import silenced_stdio
 
-from cpgexp.robots import biped3_analytic as am
+from cpgexp.biped3 import analytic as am
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 MODELS = ("analytic", "pybullet")

@@ -18,9 +18,9 @@ from cpgexp.feedback import Feedback, NoFeedback
 from cpgexp.feedback.phase_modulation import PhaseModulation
 from cpgexp.feedback.phase_reset import PhaseReset
 from cpgexp.metrics import cost_of_transport, gait_metrics, mechanical_power
-from cpgexp.motor_map import MotorMap
-from cpgexp.robots.quadruped import GRAVITY, QuadrupedWorld
-from cpgexp.scenarios import GrfSensor
+from cpgexp.quadruped.motor_map import MotorMap
+from cpgexp.engines.pybullet import GRAVITY, QuadrupedWorld
+from cpgexp.quadruped.sensors import GrfSensor
 
 
 @dataclass

@@ -18,7 +18,7 @@ import pybullet_data
 from pybullet_utils.bullet_client import BulletClient
 
 from cpgexp.config import LEGS, QuadrupedConfig, ScenarioConfig, SimConfig, resolve_path
-from cpgexp.robots import silenced_stdio
+from cpgexp.engines.session import silenced_stdio
 
 GRAVITY = 9.81
 JOINTS_PER_LEG = ("hip1", "hip2", "knee")

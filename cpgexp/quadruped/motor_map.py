@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from cpgexp.config import LEGS, QuadrupedConfig, resolve_path
-from cpgexp.gait_design import design_map, leg_lengths
+from cpgexp.quadruped.gait_design import design_map, leg_lengths
 
 FRONT = np.array([leg.endswith("F") for leg in LEGS])
 

@@ -3,7 +3,7 @@
 S2's noise is added to the *sensed* GRF only (what the feedback sees), never to the
 physics. Its standard deviation is a fraction of the largest GRF one leg carries in a
 trot, taken as half the body weight (two legs in stance carry the robot).
-S3 (locked joints) and S4 (payload) act on the physics and live in robots/quadruped.py.
+S3 (locked joints) and S4 (payload) act on the physics and live in engines/pybullet.py.
 """
 
 from __future__ import annotations

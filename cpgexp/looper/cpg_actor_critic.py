@@ -43,7 +43,7 @@ import numpy as np
 
 from cpgexp.config import check_range
 from cpgexp.cpg.two_neuron import TwoNeuronOscillators, actuator_commands, phases
-from cpgexp.robots.looper import LooperConfig, LooperWorld
+from cpgexp.looper.world import LooperConfig, LooperWorld
 
 PAPER_INITIAL_THETA = (0.0006, 0.0001, 0.0012, -0.0005, -0.0004, 0.0011)
 PAPER_LEARNED_THETA = (0.0007, -0.0064, -0.0027, -0.0011, -0.0102, 0.0017)

@@ -23,7 +23,7 @@ import pybullet
 from pybullet_utils.bullet_client import BulletClient
 
 from cpgexp.config import check_range
-from cpgexp.robots import silenced_stdio
+from cpgexp.engines.session import silenced_stdio
 
 URDF_PATH = Path(__file__).resolve().parents[2] / "urdf" / "looper.urdf"
 
