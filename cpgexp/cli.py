@@ -15,7 +15,8 @@ import typer
 from rich.console import Console
 from rich.table import Table
 
-from cpgexp.config import ConfigError, ExperimentConfig, compose, resolve_path
+from cpgexp.config import ConfigError, ExperimentConfig, compose
+from cpgexp.resources import conf_dir, resolve_path
 from cpgexp.results import ResultsError, TrialTable, columns_for, git_commit, new_run_dir
 
 app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
@@ -145,9 +146,7 @@ def _study_preset(overrides: list[str]) -> tuple[list[str], int | None]:
     """Expand a `study=NAME` pseudo-override into the preset's overrides and trial count."""
     from omegaconf import OmegaConf
 
-    from cpgexp.config import CONF_DIR
-
-    presets = sorted(p.stem for p in (CONF_DIR / "study").glob("*.yaml"))
+    presets = sorted(p.stem for p in (conf_dir() / "study").glob("*.yaml"))
     chosen = [o for o in overrides if o.startswith("study=")]
     rest = [o for o in overrides if not o.startswith("study=")]
     if not chosen:
@@ -155,7 +154,7 @@ def _study_preset(overrides: list[str]) -> tuple[list[str], int | None]:
     name = chosen[-1].split("=", 1)[1]
     if name not in presets:
         fail(f"study={name!r} is unknown; valid: {', '.join(presets)}")
-    preset = OmegaConf.load(CONF_DIR / "study" / f"{name}.yaml")
+    preset = OmegaConf.load(conf_dir() / "study" / f"{name}.yaml")
     return list(preset.overrides) + rest, int(preset.trials)
 
 

@@ -13,14 +13,13 @@ import dataclasses
 import hashlib
 import json
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any, Optional
 
 from omegaconf import DictConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
-REPO_ROOT = Path(__file__).resolve().parents[1]
-CONF_DIR = REPO_ROOT / "conf"
+from cpgexp.resources import conf_dir
+
 LEGS = ("RF", "RH", "LF", "LH")
 
 
@@ -342,17 +341,9 @@ def compose(overrides: list[str] | tuple[str, ...] = ()) -> ExperimentConfig:
     from hydra.errors import HydraException
     from omegaconf.errors import OmegaConfBaseException as OmegaError
 
-    if not CONF_DIR.is_dir():
-        raise ConfigError(f"config folder not found: {CONF_DIR}")
     try:
-        with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
+        with initialize_config_dir(config_dir=str(conf_dir()), version_base="1.3"):
             raw = hydra_compose(config_name="config", overrides=list(overrides))
     except (HydraException, OmegaError) as exc:
         raise ConfigError(_one_line(exc)) from None
     return from_dict(OmegaConf.to_container(raw, resolve=True))
-
-
-def resolve_path(path: str) -> Path:
-    """A config path relative to the repository root (absolute paths pass through)."""
-    p = Path(path)
-    return p if p.is_absolute() else REPO_ROOT / p

@@ -9,7 +9,7 @@ import time
 from pathlib import Path
 from typing import Iterable
 
-from cpgexp.config import REPO_ROOT
+from cpgexp.resources import source_checkout
 
 CORE_COLUMNS = [
     "study", "trial_key", "seed", "robot", "cpg", "feedback", "feedback_param", "scenario",
@@ -25,8 +25,11 @@ class ResultsError(ValueError):
 
 
 def git_commit() -> str:
+    checkout = source_checkout()
+    if checkout is None:
+        return ""
     try:
-        out = subprocess.run(["git", "-C", str(REPO_ROOT), "rev-parse", "--short", "HEAD"],
+        out = subprocess.run(["git", "-C", str(checkout), "rev-parse", "--short", "HEAD"],
                              capture_output=True, text=True, timeout=5)
         return out.stdout.strip() if out.returncode == 0 else ""
     except (OSError, subprocess.SubprocessError):

@@ -23,10 +23,10 @@ import numpy as np
 
 from cpgexp.config import check_range
 from cpgexp.engines.session import silenced_stdio
+from cpgexp.resources import resolve_path
 
 from cpgexp.biped3 import analytic as am
 
-REPO_ROOT = Path(__file__).resolve().parents[2]
 MODELS = ("analytic", "pybullet")
 
 
@@ -36,7 +36,7 @@ class Biped3Config:
 
     name: str = "biped3"
     model: str = "analytic"              # analytic | pybullet
-    urdf: str = "urdf/biped3.urdf"       # relative to the repository root
+    urdf: str = "urdf/biped3.urdf"       # a shipped model (cpgexp.resources.resolve_path)
     leg_length_m: float = 1.0            # r
     leg_mass_kg: float = 5.0             # m, lumped at r/2
     hip_mass_kg: float = 15.0            # M_H
@@ -210,7 +210,7 @@ class PyBulletBiped3(Biped3Robot):
         from pybullet_utils.bullet_client import BulletClient
 
         super().__init__(cfg)
-        path = REPO_ROOT / cfg.urdf
+        path = resolve_path(cfg.urdf)
         if not path.is_file():
             raise FileNotFoundError(f"biped3 URDF not found: {path}")
         self._pb = pybullet

@@ -24,8 +24,9 @@ from pybullet_utils.bullet_client import BulletClient
 
 from cpgexp.config import check_range
 from cpgexp.engines.session import silenced_stdio
+from cpgexp.resources import urdf_dir
 
-URDF_PATH = Path(__file__).resolve().parents[2] / "urdf" / "looper.urdf"
+URDF_PATH = urdf_dir() / "looper.urdf"
 
 BODY_JOINTS = ("body_front", "body_rear")
 FRONT_PAD_JOINTS = ("head_pad_left", "head_pad_right")

@@ -1,0 +1,1 @@
+"""Config groups; a package only so the wheel ships them as cpgexp.conf (cpgexp.resources)."""

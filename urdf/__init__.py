@@ -1,0 +1,1 @@
+"""Robot models; a package only so the wheel ships them as cpgexp.urdf (cpgexp.resources)."""
