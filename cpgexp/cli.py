@@ -15,7 +15,8 @@ import typer
 from rich.console import Console
 from rich.table import Table
 
-from cpgexp.config import ConfigError, ExperimentConfig, compose, resolve_path
+from cpgexp.config import ConfigError, ExperimentConfig, compose
+from cpgexp.resources import conf_dir, resolve_path
 from cpgexp.results import ResultsError, TrialTable, columns_for, git_commit, new_run_dir
 
 app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
@@ -111,7 +112,7 @@ def run(
                                           help="re-run a saved config.yaml exactly (no overrides)"),
 ) -> None:
     """Run one trial, print its metrics and write trials.csv + config.yaml."""
-    from cpgexp.trial import run_trial
+    from cpgexp.quadruped.trial import run_trial
 
     overrides = list(overrides or [])
     if quick:
@@ -147,9 +148,7 @@ def _study_preset(overrides: list[str]) -> tuple[list[str], int | None]:
     """Expand a `study=NAME` pseudo-override into the preset's overrides and trial count."""
     from omegaconf import OmegaConf
 
-    from cpgexp.config import CONF_DIR
-
-    presets = sorted(p.stem for p in (CONF_DIR / "study").glob("*.yaml"))
+    presets = sorted(p.stem for p in (conf_dir() / "study").glob("*.yaml"))
     chosen = [o for o in overrides if o.startswith("study=")]
     rest = [o for o in overrides if not o.startswith("study=")]
     if not chosen:
@@ -157,7 +156,7 @@ def _study_preset(overrides: list[str]) -> tuple[list[str], int | None]:
     name = chosen[-1].split("=", 1)[1]
     if name not in presets:
         fail(f"study={name!r} is unknown; valid: {', '.join(presets)}")
-    preset = OmegaConf.load(CONF_DIR / "study" / f"{name}.yaml")
+    preset = OmegaConf.load(conf_dir() / "study" / f"{name}.yaml")
     return list(preset.overrides) + rest, int(preset.trials)
 
 
@@ -381,8 +380,8 @@ def bench(overrides: Optional[list[str]] = OverridesArg, out: Optional[Path] = O
 
 
 LEARNERS = {  # learner -> (module, the robot it learns on)
-    "cpg_actor_critic": ("cpgexp.learning.cpg_actor_critic", "looper"),
-    "nnrl": ("cpgexp.learning.nnrl", "biped3"),
+    "cpg_actor_critic": ("cpgexp.looper.cpg_actor_critic", "looper"),
+    "nnrl": ("cpgexp.biped3.nnrl", "biped3"),
 }
 
 

@@ -13,14 +13,13 @@ import dataclasses
 import hashlib
 import json
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any, Optional
 
 from omegaconf import DictConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
-REPO_ROOT = Path(__file__).resolve().parents[1]
-CONF_DIR = REPO_ROOT / "conf"
+from cpgexp.resources import conf_dir
+
 LEGS = ("RF", "RH", "LF", "LH")
 
 
@@ -50,7 +49,7 @@ class QuadrupedConfig:
     """Lilibot-like quadruped and its motor mapping θ = α o + β (eq. 3), radians.
 
     With `stance_phase_deg` set, the map is designed from the foot path instead (stance
-    centred at that CPG phase, `stride_m`, `lift_m`, `stance_depth_m`; cpgexp.gait_design)
+    centred at that CPG phase, `stride_m`, `lift_m`, `stance_depth_m`; cpgexp.quadruped.gait_design)
     and the explicit gains and offsets are not used.
     """
 
@@ -229,12 +228,12 @@ class MetricsConfig:
 def _learner_schemas() -> dict[str, type]:
     schemas: dict[str, type] = {"none": NoLearnerConfig}
     try:
-        from cpgexp.learning.cpg_actor_critic import CpgActorCriticConfig
+        from cpgexp.looper.cpg_actor_critic import CpgActorCriticConfig
         schemas["cpg_actor_critic"] = CpgActorCriticConfig
     except ImportError:
         pass
     try:
-        from cpgexp.learning.nnrl import NnrlConfig
+        from cpgexp.biped3.nnrl import NnrlConfig
         schemas["nnrl"] = NnrlConfig
     except ImportError:
         pass
@@ -244,12 +243,12 @@ def _learner_schemas() -> dict[str, type]:
 def _robot_schemas() -> dict[str, type]:
     schemas: dict[str, type] = {"quadruped": QuadrupedConfig}
     try:
-        from cpgexp.robots.looper import LooperConfig
+        from cpgexp.looper.world import LooperConfig
         schemas["looper"] = LooperConfig
     except ImportError:
         pass
     try:
-        from cpgexp.robots.biped3 import Biped3Config
+        from cpgexp.biped3.world import Biped3Config
         schemas["biped3"] = Biped3Config
     except ImportError:
         pass
@@ -356,17 +355,9 @@ def compose(overrides: list[str] | tuple[str, ...] = ()) -> ExperimentConfig:
     from hydra.errors import HydraException
     from omegaconf.errors import OmegaConfBaseException as OmegaError
 
-    if not CONF_DIR.is_dir():
-        raise ConfigError(f"config folder not found: {CONF_DIR}")
     try:
-        with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
+        with initialize_config_dir(config_dir=str(conf_dir()), version_base="1.3"):
             raw = hydra_compose(config_name="config", overrides=list(overrides))
     except (HydraException, OmegaError) as exc:
         raise ConfigError(_one_line(exc)) from None
     return from_dict(OmegaConf.to_container(raw, resolve=True))
-
-
-def resolve_path(path: str) -> Path:
-    """A config path relative to the repository root (absolute paths pass through)."""
-    p = Path(path)
-    return p if p.is_absolute() else REPO_ROOT / p
