@@ -76,6 +76,7 @@ class QuadrupedConfig:
     foot_stiffness_n_m: float = 0.0
     foot_damping_n_s_m: float = 0.0
     grf_filter: float = 1.0
+    grf_sensing: str = "normal"  # normal: contact normal force; magnitude: |force vector|
     release_height_m: float = 0.02
 
     def __post_init__(self) -> None:
@@ -92,6 +93,9 @@ class QuadrupedConfig:
         check_range(self, "foot_stiffness_n_m", 0.0, 1e7)
         check_range(self, "foot_damping_n_s_m", 0.0, 1e5)
         check_range(self, "grf_filter", 0.0, 1.0, low_open=True)
+        if self.grf_sensing not in ("normal", "magnitude"):
+            raise ConfigError(f"robot.grf_sensing={self.grf_sensing!r} is unknown; "
+                              "valid: normal, magnitude")
         if (self.foot_stiffness_n_m > 0) != (self.foot_damping_n_s_m > 0):
             raise ConfigError("robot.foot_stiffness_n_m and robot.foot_damping_n_s_m go together: "
                               "set both > 0 (a compliant foot pad) or both 0 (rigid contact)")

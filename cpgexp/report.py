@@ -130,38 +130,60 @@ def draw_study(folder: Path) -> list[Path]:
     return drawn
 
 
-def trace_figure(trace_path: Path, path: Path, stance_fraction: float = 0.1) -> Path:
-    """Gait diagram (stance per leg from GRF) above the phase differences φ12, φ13, φ14 and
-    φ^std, for one traced trial (paper Fig. 3C-D style). Stance: GRF above `stance_fraction`
-    of the trial's 95th-percentile GRF, so the diagram needs no robot constants."""
-    from cpgexp.metrics import phase_differences, phase_std_sum
+def trace_figure(trace_path: Path, path: Path, stance_fraction: float = 0.1,
+                 load_last_s: float = 20.0) -> Path:
+    """Gait diagram (stance per leg from the foot force) above the phase differences φ12,
+    φ13, φ14 and φ^std (paper Fig. 3C-D style), with the load phases of the last
+    `load_last_s` beside the diagram: each leg's GRF fundamental as a point at its lag behind
+    RF on a circle of one cycle (a trot puts RH and LF opposite RF, LH on it).
+    Stance: force above `stance_fraction` of the trial's 95th-percentile force, so the
+    diagram needs no robot constants."""
+    from cpgexp.cpg import period_from_zero_crossings
+    from cpgexp.metrics import load_phases, phase_differences, phase_std_sum
 
     data = np.load(trace_path)
     rate, release = float(data["rate_hz"]), int(data["release"])
-    grf = data["grf"][release:]
+    force = data["contact_force"][release:] if "contact_force" in data else data["grf"][release:]
     outputs = data["cpg_outputs"][release:]
-    t = np.arange(len(grf)) / rate
+    t = np.arange(len(force)) / rate
     phi = phase_differences(outputs)
     phi_std = phase_std_sum(phi)
     legs = [str(leg) for leg in data["legs"]]
-    threshold = stance_fraction * np.percentile(grf, 95)
-    fig, (top, bottom) = plt.subplots(2, 1, figsize=(8, 5), sharex=True,
-                                      gridspec_kw={"height_ratios": [1, 2]})
+    recent = max(2, int(round(load_last_s * rate)))
+    period = np.nanmean([period_from_zero_crossings(outputs[-recent:, 0, k], settle=0.0)[0]
+                         for k in range(len(legs))])
+    load = load_phases(force[-recent:], period)
+    threshold = stance_fraction * np.percentile(force, 95)
+    fig = plt.figure(figsize=(10, 5))
+    grid = fig.add_gridspec(2, 2, width_ratios=[4, 1], height_ratios=[1, 2])
+    top = fig.add_subplot(grid[0, 0])
+    bottom = fig.add_subplot(grid[1, 0], sharex=top)
+    wheel = fig.add_subplot(grid[:, 1], projection="polar")
     for k in range(len(legs)):
-        on = grf[:, k] > threshold
+        on = force[:, k] > threshold
         top.fill_between(t, k - 0.4, k + 0.4, where=on, step="mid", color="black", linewidth=0)
     top.set_yticks(range(len(legs)), legs)
     top.set_ylim(-0.6, len(legs) - 0.4)
     top.invert_yaxis()
-    top.set_title("gait diagram (black: stance, GRF above 10 % of its 95th percentile)")
+    top.set_title("gait diagram (black: stance, foot force above 10 % of its 95th percentile)",
+                  fontsize=9)
     for j, name in enumerate(("φ12", "φ13", "φ14")):
         bottom.plot(t, phi[:, j], label=name, linewidth=1)
-    bottom.plot(t, phi_std, color="grey", linewidth=0.8, label="φ^std")
+    bottom.plot(t, phi_std, color="grey", linewidth=0.8, label="φ^std (smoothed)")
     bottom.axhline(0.7, color="red", linestyle=":", linewidth=0.8)
     bottom.set_yticks([0, np.pi / 2, np.pi], ["0", "π/2", "π"])
     bottom.set_xlabel("time after release [s]")
     bottom.set_ylabel("phase difference [rad]")
     bottom.legend(loc="upper right", ncol=4, fontsize=8)
+    lags = (0.0,) + load.phases
+    for leg, lag in zip(legs, lags):
+        wheel.plot([2 * np.pi * lag], [1.0], "o")
+        wheel.annotate(leg, (2 * np.pi * lag, 1.0), textcoords="offset points", xytext=(4, 4))
+    wheel.set_ylim(0, 1.2)
+    wheel.set_yticks([])
+    wheel.set_xticks(np.radians([0, 90, 180, 270]), ["0", "¼", "½", "¾"])
+    wheel.set_title(f"load phases, last {load_last_s:g} s\n(lag behind RF, cycles)\n"
+                    f"gait_load: {load.gait}, coherence {load.coherence:.2f}", fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)

@@ -10,6 +10,7 @@ every joint.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -41,6 +42,7 @@ class QuadrupedWorld:
         if not urdf.is_file():
             raise FileNotFoundError(f"robot.urdf: no such file: {urdf}")
         self.robot_cfg, self.scenario, self.sim = robot, scenario, sim
+        self._force_magnitude = robot.grf_sensing == "magnitude"
         with silenced_stdio():
             self.client = BulletClient(connection_mode=pybullet.GUI if gui else pybullet.DIRECT)
         c = self.client
@@ -154,13 +156,18 @@ class QuadrupedWorld:
             targetPositions=targets.ravel().tolist(), forces=forces.ravel().tolist(),
             positionGains=self._gains[0], velocityGains=self._gains[1],
         )
-        contacts: list[tuple[int, float]] = []  # (link, normal force) of the sampled substeps
+        contacts: list[tuple[int, float]] = []  # (link, force) of the sampled substeps
         substeps = self.sim.physics_substeps
         sample_every = 1 if self.sim.grf_every_substep else substeps
         for substep in range(1, substeps + 1):
             self._step_simulation()
             if substep % sample_every == 0:
-                contacts.extend((p[3], p[9]) for p in self._contact_points(self.body, self.plane))
+                points = self._contact_points(self.body, self.plane)
+                if self._force_magnitude:  # normal and both friction components
+                    contacts.extend((p[3], math.sqrt(p[9] ** 2 + p[10] ** 2 + p[12] ** 2))
+                                    for p in points)
+                else:
+                    contacts.extend((p[3], p[9]) for p in points)
         grf = self._foot_forces(contacts) / (substeps // sample_every)
         states = self._joint_states(self.body, self.joint_list)
         position, orientation = self._base_pose(self.body)
@@ -173,7 +180,7 @@ class QuadrupedWorld:
         )
 
     def _foot_forces(self, contacts: list[tuple[int, float]]) -> np.ndarray:
-        """Summed normal force per leg of (link, force) pairs; contacts off the feet ignored."""
+        """Summed force per leg of (link, force) pairs; contacts off the feet ignored."""
         if not contacts:
             return np.zeros(len(LEGS))
         contact = np.array(contacts)
