@@ -29,4 +29,5 @@ foot_friction: 1.2         # rubber foot on a hard floor
 foot_stiffness_n_m: 10000.0 # a rubber foot pad (0 with 0 damping: PyBullet's rigid contact)
 foot_damping_n_s_m: 150.0 # near critical for a leg's share of the body mass
 grf_filter: 0.6           # GRF low-pass weight of the new sample, as the authors' controller
+grf_sensing: normal       # normal: the contact normal force; magnitude: |force vector| (the authors)
 release_height_m: 0.01    # clearance of the lowest foot when dropped
