@@ -56,3 +56,18 @@ def test_pm_phase_response_delays_near_o2_max_and_advances_near_o2_min():
     assert near(np.radians(-20)) < -0.1  # lingers just before o1 crosses zero upward
     assert near(np.radians(170)) > 0.1  # hurries while o2 is at its minimum
     assert np.all(np.abs(phase_response(so2_weights(0.08), 0.01, gain=0.0, load=0.5)[1]) < 1e-12)
+
+
+def test_pm_stall_load_falls_as_one_over_gain():
+    """The standing stall: a constant load above L_c freezes the CPG; γ·L_c is constant."""
+    from cpgexp.feedback.phase_modulation import stall_load
+
+    weights = so2_weights(0.08)
+    low_gain, paper_gain = stall_load(weights, 0.01, 0.2), stall_load(weights, 0.01, 0.36)
+    assert 0.25 < paper_gain < 0.27  # just above a standing leg's m g / 4
+    assert low_gain * 0.2 == pytest.approx(paper_gain * 0.36, rel=0.03)
+    assert stall_load(weights, 0.01, 0.0) == float("inf")
+    osc = oscillators([[0.01], [0.01]])  # below L_c the oscillator keeps turning
+    pm = PhaseModulation(0.36, 1.0)
+    trace = [osc.step(pm(np.array([0.9 * paper_gain]), osc))[0, 0] for _ in range(3000)]
+    assert np.ptp(trace[1500:]) > 0.5

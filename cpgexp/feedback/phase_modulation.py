@@ -51,3 +51,29 @@ def phase_response(weights: np.ndarray, bias: float, gain: float, load: float,
     shift = np.angle(np.exp(1j * (np.arctan2(loaded[0], loaded[1]) - np.arctan2(free[0], free[1]))))
     order = np.argsort(psi)
     return psi[order], shift[order]
+
+
+def stall_load(weights: np.ndarray, bias: float, gain: float, updates: int = 3000,
+               tolerance: float = 1e-3) -> float:
+    """The smallest constant load F/mg at which PM stops the oscillator (a fixed point).
+
+    Why it matters: a robot standing on four legs loads each with about m g / 4 whatever
+    its design, so with the in-phase start every leg's CPG sees F/mg ≈ 0.25 (more with a
+    payload). Above this load the four CPGs freeze together and no gait can emerge. PM's
+    f1 = -γ L cos(o1) acts as a bias, so the threshold falls as 1/γ. Bisection on L.
+    """
+    def stalls(load: float) -> bool:
+        osc = SO2Oscillators(weights, bias, np.array([[0.01], [0.01]]))
+        pm = PhaseModulation(gain, body_weight_n=1.0)
+        o1 = np.empty(updates)
+        for n in range(updates):
+            o1[n] = osc.step(pm(np.array([load]), osc))[0, 0]
+        return np.ptp(o1[updates // 2:]) < 0.05
+
+    if gain <= 0 or not stalls(10.0):
+        return float("inf")
+    low, high = 0.0, 10.0
+    while high - low > tolerance:
+        mid = 0.5 * (low + high)
+        low, high = (low, mid) if stalls(mid) else (mid, high)
+    return high
