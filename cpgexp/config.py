@@ -1,10 +1,11 @@
 """Compose, validate and hash experiment configurations.
 
-Hydra's Compose API reads conf/ and applies the override grammar; each composed group is
-then merged into the dataclass schema of the chosen option (unknown keys and wrong types
-fail there) and instantiated, so `__post_init__` range checks run. Every failure becomes
-one ConfigError whose message names the bad value and, where there is a list, the valid
-choices.
+Hydra's Compose API reads conf/ and applies the override grammar. Each conf/<group>/<option>.yaml
+extends its schema (cpgexp.schema), registered here with Hydra's ConfigStore as
+schema/<group>/<option>, so unknown keys and wrong types fail while composing. The composed
+groups are then instantiated as their dataclasses, so `__post_init__` range checks run. Every
+failure becomes one ConfigError whose message names the bad value and, where there is a list,
+the valid choices.
 """
 
 from __future__ import annotations
@@ -12,250 +13,29 @@ from __future__ import annotations
 import dataclasses
 import hashlib
 import json
+import math
 from dataclasses import dataclass, field
-from typing import Any, Optional
+from typing import Any
 
 from omegaconf import DictConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
+from cpgexp.metrics import GAITS
 from cpgexp.resources import conf_dir
+from cpgexp.schema import SCHEMAS, ConfigError, MetricsConfig
 
-LEGS = ("RF", "RH", "LF", "LH")
-
-
-class ConfigError(ValueError):
-    """A bad configuration value; the message is meant for the user, verbatim."""
+TOP_LEVEL = ("metrics", "seed")
 
 
-def check_range(obj: Any, name: str, low: float | None = None, high: float | None = None,
-                low_open: bool = False) -> None:
-    """Raise ConfigError naming `obj.name` and the valid interval when it lies outside."""
-    value = getattr(obj, name)
-    if not isinstance(value, (int, float)) or isinstance(value, bool):
-        raise ConfigError(f"{type(obj).__name__}.{name}={value!r} is not a number")
-    too_low = low is not None and (value <= low if low_open else value < low)
-    too_high = high is not None and value > high
-    if too_low or too_high:
-        lo = "-inf" if low is None else f"{low:g}"
-        hi = "inf" if high is None else f"{high:g}"
-        bracket = "(" if low_open else "["
-        raise ConfigError(f"{type(obj).__name__}.{name}={value!r} is out of range; "
-                          f"valid: {bracket}{lo}, {hi}]")
+def register_schemas() -> None:
+    """Store every schema where the yaml files' defaults lists name them."""
+    from hydra.core.config_store import ConfigStore
 
-
-# --------------------------------------------------------------------------- robot
-@dataclass
-class QuadrupedConfig:
-    """Lilibot-like quadruped and its motor mapping θ = α o + β (eq. 3), radians.
-
-    With `stance_phase_deg` set, the map is designed from the foot path instead (stance
-    centred at that CPG phase, `stride_m`, `lift_m`, `stance_depth_m`; cpgexp.quadruped.gait_design)
-    and the explicit gains and offsets are not used.
-    """
-
-    name: str = "quadruped"
-    urdf: str = "urdf/quadruped.urdf"
-    hip1_rad: float = 0.0
-    stance_phase_deg: Optional[float] = None
-    stride_m: float = 0.047
-    lift_m: float = 0.02
-    stance_depth_m: float = 0.134
-    front_hip2_gain: float = 0.0
-    front_hip2_offset: float = 0.0
-    front_knee_gain: float = 0.0
-    front_knee_offset: float = 0.0
-    hind_hip2_gain: float = 0.0
-    hind_hip2_offset: float = 0.0
-    hind_knee_gain: float = 0.0
-    hind_knee_offset: float = 0.0
-    max_torque_nm: float = 4.1
-    max_speed_rad_s: float = 4.8
-    servo_gain_per_s: float = 20.4
-    velocity_gain: float = 1.0
-    foot_friction: float = 0.8
-    foot_stiffness_n_m: float = 0.0
-    foot_damping_n_s_m: float = 0.0
-    grf_filter: float = 1.0
-    release_height_m: float = 0.02
-
-    def __post_init__(self) -> None:
-        if self.stance_phase_deg is not None:
-            check_range(self, "stance_phase_deg", -360.0, 360.0)
-        check_range(self, "stride_m", 0.0, 0.12, low_open=True)
-        check_range(self, "lift_m", 0.0, 0.06)
-        check_range(self, "stance_depth_m", 0.05, 0.155)
-        check_range(self, "max_torque_nm", 0.0, 50.0, low_open=True)
-        check_range(self, "max_speed_rad_s", 0.0, 100.0, low_open=True)
-        check_range(self, "servo_gain_per_s", 0.0, 10000.0, low_open=True)
-        check_range(self, "velocity_gain", 0.0, 10.0)
-        check_range(self, "foot_friction", 0.0, 5.0)
-        check_range(self, "foot_stiffness_n_m", 0.0, 1e7)
-        check_range(self, "foot_damping_n_s_m", 0.0, 1e5)
-        check_range(self, "grf_filter", 0.0, 1.0, low_open=True)
-        if (self.foot_stiffness_n_m > 0) != (self.foot_damping_n_s_m > 0):
-            raise ConfigError("robot.foot_stiffness_n_m and robot.foot_damping_n_s_m go together: "
-                              "set both > 0 (a compliant foot pad) or both 0 (rigid contact)")
-        check_range(self, "release_height_m", 0.0, 0.5)
-        for joint in ("hip2", "knee"):
-            for end in ("front", "hind"):
-                check_range(self, f"{end}_{joint}_gain", -1.5, 1.5)
-                check_range(self, f"{end}_{joint}_offset", -2.0, 2.0)
-
-
-# --------------------------------------------------------------------------- cpg
-@dataclass
-class SO2Config:
-    """W = [[diagonal, base+MI], [-(base+MI), diagonal]], b = bias (eq. 4-5)."""
-
-    name: str = "so2"
-    mi: float = 0.08
-    base: float = 0.18
-    diagonal: float = 1.4
-    bias: float = 0.01
-
-    def __post_init__(self) -> None:
-        check_range(self, "mi", -0.18, 5.0)
-        check_range(self, "diagonal", 0.0, 5.0, low_open=True)
-
-
-# --------------------------------------------------------------------------- feedback
-@dataclass
-class PhaseModulationConfig:
-    """PM (eq. 6): gain γ, dimensionless."""
-
-    name: str = "pm"
-    gain: float = 0.36
-
-    def __post_init__(self) -> None:
-        check_range(self, "gain", 0.0, 10.0)
-
-
-@dataclass
-class PhaseResetConfig:
-    """PR (eq. 7-8): threshold factor F_t, in units of mg/4."""
-
-    name: str = "pr"
-    threshold: float = 0.64
-
-    def __post_init__(self) -> None:
-        check_range(self, "threshold", 0.0, 10.0)
-
-
-@dataclass
-class NoFeedbackConfig:
-    name: str = "none"
-
-
-# --------------------------------------------------------------------------- scenario
-@dataclass
-class ScenarioConfig:
-    """S1-S4 as parameters, so they can also be combined or graded by override."""
-
-    name: str = "normal"
-    grf_noise_frac: float = 0.0
-    locked_leg: str = ""
-    payload_kg: float = 0.0
-    payload_offset_x_m: float = -0.1
-
-    def __post_init__(self) -> None:
-        check_range(self, "grf_noise_frac", 0.0, 5.0)
-        check_range(self, "payload_kg", 0.0, 5.0)
-        check_range(self, "payload_offset_x_m", -0.15, 0.15)
-        if self.locked_leg not in ("",) + LEGS:
-            raise ConfigError(f"scenario.locked_leg={self.locked_leg!r} is not a leg; "
-                              f"valid: '' (none), {', '.join(LEGS)}")
-
-
-# --------------------------------------------------------------------------- sim
-@dataclass
-class SimConfig:
-    """Rates, protocol and seeded trial-to-trial jitter."""
-
-    name: str = "pybullet"
-    control_hz: float = 60.0
-    physics_substeps: int = 4
-    solver_iterations: int = 50
-    grf_every_substep: bool = True
-    hold_updates: int = 270
-    duration_s: float = 40.0
-    cpg_jitter: float = 0.0
-    release_jitter_m: float = 0.0
-
-    def __post_init__(self) -> None:
-        check_range(self, "control_hz", 1.0, 1000.0)
-        check_range(self, "physics_substeps", 1, 100)
-        check_range(self, "solver_iterations", 1, 1000)
-        check_range(self, "hold_updates", 0, 100000)
-        check_range(self, "duration_s", 0.0, 3600.0, low_open=True)
-        check_range(self, "cpg_jitter", 0.0, 0.5)
-        check_range(self, "release_jitter_m", 0.0, 0.1)
-
-
-@dataclass
-class MetricsConfig:
-    window: int = 50
-    threshold: float = 0.7
-    printed_std: bool = False
-    target_gait: str = "trot"
-    success_tolerance_rad: float = 0.6
-    last_s: float = 5.0
-
-    def __post_init__(self) -> None:
-        from cpgexp.metrics import GAITS
-
-        check_range(self, "window", 2, 100000)
-        check_range(self, "threshold", 0.0, 10.0, low_open=True)
-        check_range(self, "last_s", 0.0, 3600.0, low_open=True)
-        if self.target_gait not in GAITS:
-            raise ConfigError(f"metrics.target_gait={self.target_gait!r} is unknown; "
-                              f"valid: {', '.join(GAITS)}")
-
-
-def _learner_schemas() -> dict[str, type]:
-    schemas: dict[str, type] = {"none": NoLearnerConfig}
-    try:
-        from cpgexp.looper.cpg_actor_critic import CpgActorCriticConfig
-        schemas["cpg_actor_critic"] = CpgActorCriticConfig
-    except ImportError:
-        pass
-    try:
-        from cpgexp.biped3.nnrl import NnrlConfig
-        schemas["nnrl"] = NnrlConfig
-    except ImportError:
-        pass
-    return schemas
-
-
-def _robot_schemas() -> dict[str, type]:
-    schemas: dict[str, type] = {"quadruped": QuadrupedConfig}
-    try:
-        from cpgexp.looper.world import LooperConfig
-        schemas["looper"] = LooperConfig
-    except ImportError:
-        pass
-    try:
-        from cpgexp.biped3.world import Biped3Config
-        schemas["biped3"] = Biped3Config
-    except ImportError:
-        pass
-    return schemas
-
-
-@dataclass
-class NoLearnerConfig:
-    name: str = "none"
-
-
-def schemas() -> dict[str, dict[str, type]]:
-    """Per group, the schema of each option (keyed by the option's `name:`)."""
-    return {
-        "robot": _robot_schemas(),
-        "cpg": {"so2": SO2Config},
-        "feedback": {"pm": PhaseModulationConfig, "pr": PhaseResetConfig, "none": NoFeedbackConfig},
-        "scenario": {name: ScenarioConfig for name in ("normal", "noise", "damage", "load")},
-        "sim": {"pybullet": SimConfig},
-        "learner": _learner_schemas(),
-    }
+    store = ConfigStore.instance()
+    for group, options in SCHEMAS.items():
+        for name, schema in options.items():
+            store.store(group=f"schema/{group}", name=name, node=schema)
+    store.store(group="schema", name="metrics", node=MetricsConfig)
 
 
 @dataclass
@@ -295,7 +75,7 @@ def _one_line(exc: BaseException) -> str:
 
 
 def _instantiate(group: str, node: DictConfig) -> Any:
-    options = schemas()[group]
+    options = SCHEMAS[group]
     name = node.get("name")
     if name not in options:
         raise ConfigError(f"{group}: option {name!r} has no schema; valid: {', '.join(options)}")
@@ -315,22 +95,44 @@ def _first_line(exc: BaseException) -> str:
     return str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
 
 
+def check_finite(data: Any, where: str = "") -> None:
+    """Refuse nan and inf anywhere: a range check lets nan through (every comparison with it is
+    false) and a non-finite value would only surface as a wrong row."""
+    if isinstance(data, dict):
+        for key, value in data.items():
+            check_finite(value, f"{where}.{key}" if where else str(key))
+    elif isinstance(data, (list, tuple)):
+        for index, value in enumerate(data):
+            check_finite(value, f"{where}[{index}]")
+    elif isinstance(data, float) and not math.isfinite(data):
+        raise ConfigError(f"{where}={data!r} is not a finite number")
+
+
 def from_dict(data: dict[str, Any]) -> ExperimentConfig:
     """Validate a plain (composed or saved) config dictionary."""
+    check_finite(data)
+    extra = set(data) - set(SCHEMAS) - set(TOP_LEVEL)
+    if extra:
+        raise ConfigError(f"unknown top-level key(s) {sorted(extra)}; valid: "
+                          f"{', '.join(list(SCHEMAS) + list(TOP_LEVEL))}")
+    missing = [group for group in SCHEMAS if group not in data]
+    if missing:
+        raise ConfigError(f"missing config group(s) {missing}; valid: {', '.join(SCHEMAS)}")
     cfg = OmegaConf.create(data)
-    parts = {group: _instantiate(group, cfg[group]) for group in schemas()}
+    parts = {group: _instantiate(group, cfg[group]) for group in SCHEMAS}
     try:
         metrics = OmegaConf.to_object(OmegaConf.merge(OmegaConf.structured(MetricsConfig),
                                                       cfg.get("metrics", {})))
-        seed = int(cfg.get("seed", 0))
     except OmegaConfBaseException as exc:
         raise ConfigError(f"metrics: {_first_line(exc)}") from None
-    except ValueError:
-        raise ConfigError(f"seed={cfg.get('seed')!r} is not an integer") from None
-    extra = set(cfg.keys()) - set(schemas()) - {"metrics", "seed"}
-    if extra:
-        raise ConfigError(f"unknown top-level key(s) {sorted(extra)}; valid: "
-                          f"{', '.join(list(schemas()) + ['metrics', 'seed'])}")
+    except ValueError as exc:
+        raise ConfigError(" ".join(str(exc).split()).replace("MetricsConfig.", "metrics.")) from None
+    if metrics.target_gait not in GAITS:
+        raise ConfigError(f"metrics.target_gait={metrics.target_gait!r} is unknown; "
+                          f"valid: {', '.join(GAITS)}")
+    seed = data.get("seed", 0)
+    if not isinstance(seed, int) or isinstance(seed, bool):
+        raise ConfigError(f"seed={seed!r} is not an integer")
     return ExperimentConfig(metrics=metrics, seed=seed, **parts)
 
 
@@ -341,6 +143,7 @@ def compose(overrides: list[str] | tuple[str, ...] = ()) -> ExperimentConfig:
     from hydra.errors import HydraException
     from omegaconf.errors import OmegaConfBaseException as OmegaError
 
+    register_schemas()
     try:
         with initialize_config_dir(config_dir=str(conf_dir()), version_base="1.3"):
             raw = hydra_compose(config_name="config", overrides=list(overrides))

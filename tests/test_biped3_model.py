@@ -7,9 +7,10 @@ import numpy as np
 import pytest
 
 from cpgexp.biped3 import analytic as am
-from cpgexp.biped3.world import Biped3Config, PyBulletBiped3, make_biped3
+from cpgexp.biped3.world import PyBulletBiped3, biped_params, make_biped3
+from cpgexp.schema import Biped3Config
 
-P = Biped3Config().params
+P = biped_params(Biped3Config())
 
 
 def _run(cfg: Biped3Config, x0: np.ndarray, u: np.ndarray, periods: int) -> np.ndarray:

@@ -1,2 +1,4 @@
-# Open loop: no feedback
-name: none
+# Open loop: no feedback.
+defaults:
+  - /schema/feedback/none@_here_
+  - _self_

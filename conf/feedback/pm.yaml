@@ -1,3 +1,4 @@
-# Continuous phase modulation, eq. 6
-name: pm
-gain: 0.36
+# Continuous phase modulation, eq. 6. Schema: cpgexp.schema.PhaseModulationConfig.
+defaults:
+  - /schema/feedback/pm@_here_
+  - _self_

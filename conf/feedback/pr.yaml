@@ -1,3 +1,4 @@
-# Phase resetting, eq. 7-8: reset when the GRF rises through threshold·mg/4
-name: pr
-threshold: 0.64
+# Phase resetting, eq. 7-8: reset when the GRF rises through threshold·mg/4.
+defaults:
+  - /schema/feedback/pr@_here_
+  - _self_

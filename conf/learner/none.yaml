@@ -1,2 +1,4 @@
-# No learning: the quadruped studies
-name: none
+# No learning: the quadruped studies.
+defaults:
+  - /schema/learner/none@_here_
+  - _self_

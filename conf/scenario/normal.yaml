@@ -1,6 +1,4 @@
-# S1: normal
-name: normal
-grf_noise_frac: 0.0
-locked_leg: ""
-payload_kg: 0.0
-payload_offset_x_m: -0.1
+# S1: normal. Schema and defaults: cpgexp.schema.ScenarioConfig.
+defaults:
+  - /schema/scenario/normal@_here_
+  - _self_

@@ -41,68 +41,17 @@ import dataclasses
 import json
 import math
 import time
-from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable
 
 import numpy as np
 
-from cpgexp.config import check_range
-
-from cpgexp.biped3.world import MODELS, Biped3Config, Biped3Robot, make_biped3
 from cpgexp.biped3.analytic import points
+from cpgexp.biped3.world import Biped3Robot, biped_params, make_biped3
+from cpgexp.schema import Biped3Config, NnrlConfig
 
 # Typical magnitudes of the post-impact state, so the nets see inputs of order one.
 STATE_SCALE = np.array([0.3, 0.3, 0.3, 1.0, 1.0, 1.0])
-
-
-@dataclass
-class NnrlConfig:
-    """Actor-critic hyper-parameters, controller gains (eq. 6), reward and evaluation."""
-
-    name: str = "nnrl"
-    iterations: int = 150                # training episodes
-    quick_iterations: int = 6
-    quick_max_steps: int = 8             # walking steps per episode with --quick
-    hidden: int = 16                     # hidden units of each perceptron
-    actor_lr: float = 0.1
-    critic_lr: float = 0.01
-    gamma: float = 0.9                   # discount per walking step
-    exploration_std: float = 0.15        # σ of the actor's noise at the start (unit outputs)
-    exploration_std_final: float = 0.02  # σ at the last iteration (linear decay)
-    init_weight_scale: float = 0.1       # actor output-layer init scale: μ starts near 0
-    max_target_rad: float = 0.5          # |θ_d| bound
-    p_swing: float = 200.0               # N m / rad
-    k_swing: float = 20.0                # N m s / rad
-    p_torso: float = 500.0
-    k_torso: float = 60.0
-    torso_scale_rad: float = 0.8         # reward: 1 − (rms torso / this)²
-    fall_penalty: float = 2.0
-    eval_seeds: int = 5
-    eval_seed_offset: int = 1000         # evaluation seeds never seen in training
-    eval_models: list[str] = field(default_factory=lambda: ["analytic", "pybullet"])
-    walk_steps: int = 20                 # "walks": at least this many steps
-
-    def __post_init__(self) -> None:
-        for name, low, high in (("iterations", 1, 1e6), ("quick_iterations", 1, 1e4),
-                                ("quick_max_steps", 1, 1e4), ("hidden", 1, 4096),
-                                ("eval_seeds", 1, 1000), ("eval_seed_offset", 0, 1e9),
-                                ("walk_steps", 1, 1e6)):
-            check_range(self, name, low, high)
-            if not isinstance(getattr(self, name), int):
-                raise ValueError(f"NnrlConfig.{name}={getattr(self, name)!r} must be an integer")
-        for name in ("actor_lr", "critic_lr", "exploration_std", "init_weight_scale",
-                     "max_target_rad", "torso_scale_rad"):
-            check_range(self, name, 0.0, 10.0, low_open=True)
-        check_range(self, "gamma", 0.0, 1.0)
-        check_range(self, "exploration_std_final", 0.0, self.exploration_std)
-        for name in ("p_swing", "k_swing", "p_torso", "k_torso"):
-            check_range(self, name, 0.0, 1e5)
-        check_range(self, "fall_penalty", 0.0, 1e3)
-        bad = [m for m in self.eval_models if m not in MODELS]
-        if bad or not self.eval_models:
-            raise ValueError(f"NnrlConfig.eval_models={self.eval_models!r} is not valid; "
-                             f"valid: a non-empty list of {', '.join(MODELS)}")
 
 
 # --------------------------------------------------------------------------- controller
@@ -336,7 +285,7 @@ def plot_figures(out_dir: Path, robot_cfg: Biped3Config | None = None) -> None:
     out_dir = Path(out_dir)
     fig_dir = out_dir / "figures"
     fig_dir.mkdir(exist_ok=True)
-    p = (robot_cfg or Biped3Config()).params
+    p = biped_params(robot_cfg or Biped3Config())
 
     curve = pd.read_csv(out_dir / "learning_curve.csv")
     fig, ax = plt.subplots(figsize=(6, 3.5))

@@ -16,100 +16,36 @@ swing leg, torso; absolute angles to the vertical, clockwise positive. Torques a
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-from cpgexp.config import check_range
+from cpgexp.biped3 import analytic as am
 from cpgexp.engines.session import silenced_stdio
 from cpgexp.resources import resolve_path
-
-from cpgexp.biped3 import analytic as am
-
-MODELS = ("analytic", "pybullet")
+from cpgexp.schema import BIPED_MODELS as MODELS
+from cpgexp.schema import Biped3Config
 
 
-@dataclass
-class Biped3Config:
-    """The robot and its episode rules. SI units; angles in rad."""
+def biped_params(cfg: Biped3Config) -> am.BipedParams:
+    """The analytic model's parameters of a configured biped."""
+    return am.BipedParams(r=cfg.leg_length_m, m=cfg.leg_mass_kg, m_hip=cfg.hip_mass_kg,
+                          m_torso=cfg.torso_mass_kg, l=cfg.torso_length_m,
+                          leg_inertia=cfg.leg_inertia_kgm2,
+                          torso_inertia=cfg.torso_inertia_kgm2, g=cfg.gravity_m_s2)
 
-    name: str = "biped3"
-    model: str = "analytic"              # analytic | pybullet
-    urdf: str = "urdf/biped3.urdf"       # a shipped model (cpgexp.resources.resolve_path)
-    leg_length_m: float = 1.0            # r
-    leg_mass_kg: float = 5.0             # m, lumped at r/2
-    hip_mass_kg: float = 15.0            # M_H
-    torso_mass_kg: float = 10.0          # M_T
-    torso_length_m: float = 0.5          # l, hip to torso mass
-    leg_inertia_kgm2: float = 0.0        # about the leg's mass centre (0 = lumped, the paper)
-    torso_inertia_kgm2: float = 0.0
-    gravity_m_s2: float = 9.81
-    control_hz: float = 100.0            # torques are held between control updates
-    analytic_dt_s: float = 0.001         # RK4 step of the analytic model
-    pybullet_dt_s: float = 0.0005        # PyBullet time step (semi-implicit Euler: smaller)
-    torque_limit_nm: float = 150.0
-    init_stance_rad: float = -0.2        # post-impact start: θ1 = this, θ2 = −this
-    init_torso_rad: float = 0.0
-    init_stance_rate_rad_s: float = 1.2
-    init_swing_rate_rad_s: float = 0.0
-    init_torso_rate_rad_s: float = 0.0
-    init_jitter_rad: float = 0.03        # uniform ± on θ1 (θ2 mirrors it) and θ3, per seed
-    init_jitter_rad_s: float = 0.15      # uniform ± on each rate, per seed
-    max_steps: int = 30                  # walking steps per episode
-    max_step_s: float = 2.0              # a step lasting longer counts as a fall (stalled)
-    min_step_rad: float = 0.05           # heel strike needs θ1 > this and θ2 < −this
-    fall_torso_rad: float = 1.0          # |θ3| beyond this is a fall
-    fall_leg_rad: float = 1.2            # |θ1| beyond this is a fall (hip near the ground)
 
-    def __post_init__(self) -> None:
-        if self.model not in MODELS:
-            raise ValueError(f"Biped3Config.model={self.model!r} is not valid; "
-                             f"valid: {', '.join(MODELS)}")
-        for name, high in (("leg_length_m", 5.0), ("torso_length_m", 5.0), ("leg_mass_kg", 500.0),
-                           ("hip_mass_kg", 500.0), ("torso_mass_kg", 500.0),
-                           ("gravity_m_s2", 100.0), ("control_hz", 10000.0),
-                           ("torque_limit_nm", 1e5), ("max_step_s", 60.0),
-                           ("fall_torso_rad", math.pi), ("fall_leg_rad", math.pi / 2)):
-            check_range(self, name, 0.0, high, low_open=True)
-        for name in ("leg_inertia_kgm2", "torso_inertia_kgm2"):
-            check_range(self, name, 0.0, 100.0)
-        period = 1.0 / self.control_hz
-        for name in ("analytic_dt_s", "pybullet_dt_s"):
-            check_range(self, name, 0.0, period, low_open=True)
-            ratio = period / getattr(self, name)
-            if abs(ratio - round(ratio)) > 1e-6:
-                raise ValueError(f"Biped3Config.{name}={getattr(self, name)!r} must divide the "
-                                 f"control period 1/control_hz={period:g} s")
-        for name in ("init_stance_rad", "init_torso_rad"):
-            check_range(self, name, -1.0, 1.0)
-        for name in ("init_stance_rate_rad_s", "init_swing_rate_rad_s", "init_torso_rate_rad_s"):
-            check_range(self, name, -10.0, 10.0)
-        check_range(self, "init_jitter_rad", 0.0, 0.5)
-        check_range(self, "init_jitter_rad_s", 0.0, 5.0)
-        check_range(self, "max_steps", 1, 100000)
-        if not isinstance(self.max_steps, int):
-            raise ValueError(f"Biped3Config.max_steps={self.max_steps!r} must be an integer")
-        check_range(self, "min_step_rad", 0.0, 1.0)
-
-    @property
-    def params(self) -> am.BipedParams:
-        return am.BipedParams(r=self.leg_length_m, m=self.leg_mass_kg, m_hip=self.hip_mass_kg,
-                              m_torso=self.torso_mass_kg, l=self.torso_length_m,
-                              leg_inertia=self.leg_inertia_kgm2,
-                              torso_inertia=self.torso_inertia_kgm2, g=self.gravity_m_s2)
-
-    def initial_state(self, seed: int | None) -> np.ndarray:
-        """The seeded start: nominal post-impact state plus uniform jitter (none if seed is None)."""
-        th1, th3 = self.init_stance_rad, self.init_torso_rad
-        rates = np.array([self.init_stance_rate_rad_s, self.init_swing_rate_rad_s,
-                          self.init_torso_rate_rad_s])
-        if seed is not None:
-            rng = np.random.default_rng(seed)
-            th1 += rng.uniform(-1, 1) * self.init_jitter_rad
-            th3 += rng.uniform(-1, 1) * self.init_jitter_rad
-            rates = rates + rng.uniform(-1, 1, 3) * self.init_jitter_rad_s
-        return np.concatenate([[th1, -th1, th3], rates])
+def initial_state(cfg: Biped3Config, seed: int | None) -> np.ndarray:
+    """The seeded start: nominal post-impact state plus uniform jitter (none if seed is None)."""
+    th1, th3 = cfg.init_stance_rad, cfg.init_torso_rad
+    rates = np.array([cfg.init_stance_rate_rad_s, cfg.init_swing_rate_rad_s,
+                      cfg.init_torso_rate_rad_s])
+    if seed is not None:
+        rng = np.random.default_rng(seed)
+        th1 += rng.uniform(-1, 1) * cfg.init_jitter_rad
+        th3 += rng.uniform(-1, 1) * cfg.init_jitter_rad
+        rates = rates + rng.uniform(-1, 1, 3) * cfg.init_jitter_rad_s
+    return np.concatenate([[th1, -th1, th3], rates])
 
 
 class Biped3Robot:
@@ -117,7 +53,7 @@ class Biped3Robot:
 
     def __init__(self, cfg: Biped3Config) -> None:
         self.cfg = cfg
-        self.p = cfg.params
+        self.p = biped_params(cfg)
         self.state = np.zeros(6)
         self.time_s = 0.0
         self.step_time_s = 0.0
@@ -125,8 +61,8 @@ class Biped3Robot:
         self.stance_foot_x = 0.0
 
     def reset(self, seed: int | None = None, state: np.ndarray | None = None) -> np.ndarray:
-        """Start an episode from cfg.initial_state(seed), or from an explicit state."""
-        x = self.cfg.initial_state(seed) if state is None else np.asarray(state, dtype=float)
+        """Start an episode from initial_state(cfg, seed), or from an explicit state."""
+        x = initial_state(self.cfg, seed) if state is None else np.asarray(state, dtype=float)
         self.time_s = self.step_time_s = 0.0
         self.steps = 0
         self.stance_foot_x = 0.0

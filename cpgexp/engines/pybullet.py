@@ -17,7 +17,7 @@ import pybullet
 import pybullet_data
 from pybullet_utils.bullet_client import BulletClient
 
-from cpgexp.config import LEGS, QuadrupedConfig, ScenarioConfig, SimConfig
+from cpgexp.schema import LEGS, QuadrupedConfig, ScenarioConfig, SimConfig
 from cpgexp.resources import resolve_path
 from cpgexp.engines.session import silenced_stdio
 

@@ -41,63 +41,12 @@ from typing import Callable
 
 import numpy as np
 
-from cpgexp.config import check_range
 from cpgexp.cpg.two_neuron import TwoNeuronOscillators, actuator_commands, phases
-from cpgexp.looper.world import LooperConfig, LooperWorld
-
-PAPER_INITIAL_THETA = (0.0006, 0.0001, 0.0012, -0.0005, -0.0004, 0.0011)
+from cpgexp.looper.world import LooperWorld
+from cpgexp.schema import PAPER_INITIAL_THETA, CpgActorCriticConfig, LooperConfig
 PAPER_LEARNED_THETA = (0.0007, -0.0064, -0.0027, -0.0011, -0.0102, 0.0017)
 OSCILLATOR_PERIOD_S = 2.475  # measured limit cycle of eq. 1 (see cpg/two_neuron.py)
 EVALUATION_STREAM = 10_000  # seed-sequence key that keeps evaluation episodes apart from training
-
-
-@dataclass
-class CpgActorCriticConfig:
-    """Hyper-parameters of the learner (defaults: the paper's protocol where it gives one)."""
-
-    name: str = "cpg_actor_critic"
-    episodes: int = 100
-    episode_s: float = 45.0
-    learning_rate: float = 1.0
-    noise_std: float = 0.1
-    discount: float = 0.99
-    trace_decay: float = 0.0
-    basis_functions: int = 49
-    basis_concentration: float = 3.0
-    ridge: float = 1e-3
-    initial_theta: tuple[float, ...] = PAPER_INITIAL_THETA
-    initial_state_std: float = 0.1
-    evaluation_seeds: int = 10
-    moving_average_episodes: int = 30
-    quick_episodes: int = 4
-    quick_episode_s: float = 4.0
-    quick_evaluation_seeds: int = 5
-
-    def __post_init__(self) -> None:
-        self.initial_theta = tuple(float(t) for t in self.initial_theta)
-        check_range(self, "episodes", 1, 100_000)
-        check_range(self, "episode_s", 0.5, 3600.0)
-        check_range(self, "learning_rate", 0.0, 1e3)
-        check_range(self, "noise_std", 1e-6, 10.0)
-        check_range(self, "discount", 0.0, 1.0)
-        check_range(self, "trace_decay", 0.0, 1.0)
-        check_range(self, "basis_concentration", 0.01, 100.0)
-        check_range(self, "ridge", 0.0, 1e3)
-        check_range(self, "initial_state_std", 0.0, 1.0)
-        check_range(self, "evaluation_seeds", 1, 1000)
-        check_range(self, "moving_average_episodes", 1, 1000)
-        check_range(self, "quick_episodes", 1, 100_000)
-        check_range(self, "quick_episode_s", 0.5, 3600.0)
-        check_range(self, "quick_evaluation_seeds", 1, 1000)
-        if self.basis_functions < 4 or (self.basis_functions - 1) % 3 != 0:
-            raise ValueError(
-                f"learner.basis_functions = {self.basis_functions!r} is invalid; valid: 3k + 1 "
-                "for k >= 1 bumps per phase difference (the paper: 49 = 3 x 16 + 1)"
-            )
-        if len(self.initial_theta) != 6:
-            raise ValueError(
-                f"learner.initial_theta has {len(self.initial_theta)} values; valid: exactly 6"
-            )
 
 
 # --- actor (eq. 5) -------------------------------------------------------------------------

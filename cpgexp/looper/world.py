@@ -15,16 +15,15 @@ centre, head and tail links (paper x_1, x_2, x_3).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 import pybullet
 from pybullet_utils.bullet_client import BulletClient
 
-from cpgexp.config import check_range
 from cpgexp.engines.session import silenced_stdio
 from cpgexp.resources import urdf_dir
+from cpgexp.schema import LooperConfig
 
 URDF_PATH = urdf_dir() / "looper.urdf"
 
@@ -34,60 +33,6 @@ HIND_PAD_JOINTS = ("tail_pad_left", "tail_pad_right")
 LINK_JOINTS = {"head": "body_front", "tail": "body_rear"}  # the base link is the centre
 GRAVITY = 9.81
 WHEEL_RADIUS_M = 0.03  # as in the URDF: the axle height when resting on the wheels
-
-
-@dataclass
-class LooperConfig:
-    """Physical and timing parameters of the looper world.
-
-    Lengths are strokes of the URDF's prismatic joints: each body actuator spans 0.13 m
-    plus its extension (0.18 m at the full 0.05 m stroke); a pad pressed by `pad_press_m`
-    reaches `pad_press_m - 0.005` m below the wheels' contact line.
-    """
-
-    name: str = "looper"
-    link_mass_kg: float = 0.30
-    body_stroke_m: float = 0.05
-    body_force_n: float = 10.0
-    body_speed_mps: float = 0.1
-    pad_press_m: float = 0.02
-    pad_force_n: float = 20.0
-    pad_speed_mps: float = 0.1
-    pad_friction: float = 1.0
-    wheel_friction: float = 0.8
-    wheel_rolling_friction: float = 0.001
-    ground_friction: float = 1.0
-    initial_extension_jitter: float = 1.0
-    control_hz: float = 20.0
-    physics_substeps: int = 8
-    episode_s: float = 45.0
-
-    def __post_init__(self) -> None:
-        check_range(self, "link_mass_kg", 0.05, 5.0)
-        check_range(self, "body_stroke_m", 0.005, 0.05)
-        check_range(self, "body_force_n", 0.1, 200.0)
-        check_range(self, "body_speed_mps", 0.001, 1.0)
-        check_range(self, "pad_press_m", 0.006, 0.02)
-        check_range(self, "pad_force_n", 0.1, 500.0)
-        check_range(self, "pad_speed_mps", 0.001, 1.0)
-        check_range(self, "pad_friction", 0.0, 5.0)
-        check_range(self, "wheel_friction", 0.0, 5.0)
-        check_range(self, "wheel_rolling_friction", 0.0, 0.1)
-        check_range(self, "ground_friction", 0.0, 5.0)
-        check_range(self, "initial_extension_jitter", 0.0, 1.0)
-        check_range(self, "control_hz", 1.0, 1000.0)
-        check_range(self, "physics_substeps", 1, 100)
-        check_range(self, "episode_s", 0.05, 3600.0)
-        if int(self.physics_substeps) != self.physics_substeps:
-            raise ValueError(f"robot.physics_substeps = {self.physics_substeps!r} must be an integer")
-
-    @property
-    def control_dt(self) -> float:
-        return 1.0 / self.control_hz
-
-    @property
-    def episode_steps(self) -> int:
-        return int(round(self.episode_s * self.control_hz))
 
 
 class LooperWorld:

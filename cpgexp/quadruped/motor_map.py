@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from cpgexp.config import LEGS, QuadrupedConfig
+from cpgexp.schema import LEGS, QuadrupedConfig
 from cpgexp.resources import resolve_path
 from cpgexp.quadruped.gait_design import design_map, leg_lengths
 

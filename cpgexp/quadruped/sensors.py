@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from cpgexp.config import ScenarioConfig
+from cpgexp.schema import ScenarioConfig
 
 
 class GrfSensor:

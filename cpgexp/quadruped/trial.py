@@ -12,7 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from cpgexp import __version__
-from cpgexp.config import LEGS, ExperimentConfig
+from cpgexp.config import ExperimentConfig
 from cpgexp.cpg.so2 import SO2Oscillators, limit_cycle_state, so2_weights
 from cpgexp.feedback import Feedback, NoFeedback
 from cpgexp.feedback.phase_modulation import PhaseModulation
@@ -21,6 +21,7 @@ from cpgexp.metrics import cost_of_transport, gait_metrics, mechanical_power
 from cpgexp.quadruped.motor_map import MotorMap
 from cpgexp.engines.pybullet import GRAVITY, QuadrupedWorld
 from cpgexp.quadruped.sensors import GrfSensor
+from cpgexp.schema import LEGS
 
 
 @dataclass

@@ -1,0 +1,442 @@
+"""Every config schema of cpgexp: one dataclass per option of each conf/ group.
+
+A leaf module (it imports nothing of cpgexp), so composing and validating a config never
+imports a simulator, and every module may import its schema without a cycle. Each field has
+its one default here; conf/<group>/<option>.yaml extends its schema (registered with Hydra's
+ConfigStore by cpgexp.config) and holds only the values that differ. `__post_init__` checks
+ranges; a ConfigError's message names the bad value and the valid choices.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any, Optional
+
+LEGS = ("RF", "RH", "LF", "LH")  # the quadruped's legs, in the order of every per-leg array
+BIPED_MODELS = ("analytic", "pybullet")
+PAPER_INITIAL_THETA = (0.0006, 0.0001, 0.0012, -0.0005, -0.0004, 0.0011)
+
+
+class ConfigError(ValueError):
+    """A bad configuration value; the message is meant for the user, verbatim."""
+
+
+def check_range(obj: Any, name: str, low: float | None = None, high: float | None = None,
+                low_open: bool = False) -> None:
+    """Raise ConfigError naming `obj.name` and the valid interval when it lies outside."""
+    value = getattr(obj, name)
+    if not isinstance(value, (int, float)) or isinstance(value, bool):
+        raise ConfigError(f"{type(obj).__name__}.{name}={value!r} is not a number")
+    too_low = low is not None and (value <= low if low_open else value < low)
+    too_high = high is not None and value > high
+    if too_low or too_high:
+        lo = "-inf" if low is None else f"{low:g}"
+        hi = "inf" if high is None else f"{high:g}"
+        bracket = "(" if low_open else "["
+        raise ConfigError(f"{type(obj).__name__}.{name}={value!r} is out of range; "
+                          f"valid: {bracket}{lo}, {hi}]")
+
+
+# --------------------------------------------------------------------------- robot
+@dataclass
+class QuadrupedConfig:
+    """Lilibot-like quadruped and its motor mapping θ = α o + β (eq. 3), radians.
+
+    hip2 follows o1, the knee o2; positive hip2/knee angles swing the segment backward. All
+    four legs share one mapping, as in the authors' controller. With `stance_phase_deg` set,
+    the map is designed from the foot path instead (stance centred at that CPG phase
+    ψ = atan2(o1, o2), `stride_m`, `lift_m`, `stance_depth_m`; cpgexp.quadruped.gait_design)
+    and the explicit gains and offsets are not used; null uses them.
+    """
+
+    name: str = "quadruped"
+    urdf: str = "urdf/quadruped.urdf"
+    hip1_rad: float = 0.0
+    # -135: the middle of the region where PM self-organises its trot-like gait
+    # (docs/gait-emergence.md)
+    stance_phase_deg: Optional[float] = -135.0
+    stride_m: float = 0.047           # fore-aft foot travel
+    lift_m: float = 0.02              # foot lift (difference of depths, stance centre vs swing)
+    stance_depth_m: float = 0.134     # hip-to-foot depth at mid-stance
+    front_hip2_gain: float = -0.142
+    front_hip2_offset: float = 0.448
+    front_knee_gain: float = -0.11
+    front_knee_offset: float = -0.973
+    # conf/robot/quadruped.yaml makes the hind values follow the front ones unless overridden
+    hind_hip2_gain: float = -0.142
+    hind_hip2_offset: float = 0.448
+    hind_knee_gain: float = -0.11
+    hind_knee_offset: float = -0.973
+    max_torque_nm: float = 4.1        # XM430-W350 stall torque at 12 V
+    max_speed_rad_s: float = 4.8      # 46 rpm no-load
+    # servo stiffness: position-error correction rate, 1/s (PyBullet's positionGain is this /
+    # physics rate, 0.085 at 240 Hz)
+    servo_gain_per_s: float = 20.4
+    velocity_gain: float = 1.0
+    foot_friction: float = 1.2        # rubber foot on a hard floor
+    # a rubber foot pad (0 with 0 damping: PyBullet's rigid contact); the damping is near
+    # critical for a leg's share of the body mass
+    foot_stiffness_n_m: float = 10000.0
+    foot_damping_n_s_m: float = 150.0
+    grf_filter: float = 0.6           # GRF low-pass weight of the new sample, as the authors'
+    release_height_m: float = 0.01    # clearance of the lowest foot when dropped
+
+    def __post_init__(self) -> None:
+        if self.stance_phase_deg is not None:
+            check_range(self, "stance_phase_deg", -360.0, 360.0)
+        check_range(self, "stride_m", 0.0, 0.12, low_open=True)
+        check_range(self, "lift_m", 0.0, 0.06)
+        check_range(self, "stance_depth_m", 0.05, 0.155)
+        check_range(self, "max_torque_nm", 0.0, 50.0, low_open=True)
+        check_range(self, "max_speed_rad_s", 0.0, 100.0, low_open=True)
+        check_range(self, "servo_gain_per_s", 0.0, 10000.0, low_open=True)
+        check_range(self, "velocity_gain", 0.0, 10.0)
+        check_range(self, "foot_friction", 0.0, 5.0)
+        check_range(self, "foot_stiffness_n_m", 0.0, 1e7)
+        check_range(self, "foot_damping_n_s_m", 0.0, 1e5)
+        check_range(self, "grf_filter", 0.0, 1.0, low_open=True)
+        if (self.foot_stiffness_n_m > 0) != (self.foot_damping_n_s_m > 0):
+            raise ConfigError("robot.foot_stiffness_n_m and robot.foot_damping_n_s_m go together: "
+                              "set both > 0 (a compliant foot pad) or both 0 (rigid contact)")
+        check_range(self, "release_height_m", 0.0, 0.5)
+        for joint in ("hip2", "knee"):
+            for end in ("front", "hind"):
+                check_range(self, f"{end}_{joint}_gain", -1.5, 1.5)
+                check_range(self, f"{end}_{joint}_offset", -2.0, 2.0)
+
+
+# --------------------------------------------------------------------------- cpg
+@dataclass
+class SO2Config:
+    """W = [[diagonal, base+MI], [-(base+MI), diagonal]], b = bias (eq. 4-5)."""
+
+    name: str = "so2"
+    mi: float = 0.08
+    base: float = 0.18
+    diagonal: float = 1.4
+    bias: float = 0.01
+
+    def __post_init__(self) -> None:
+        check_range(self, "mi", -0.18, 5.0)
+        check_range(self, "diagonal", 0.0, 5.0, low_open=True)
+
+
+# --------------------------------------------------------------------------- feedback
+@dataclass
+class PhaseModulationConfig:
+    """PM (eq. 6): gain γ, dimensionless."""
+
+    name: str = "pm"
+    gain: float = 0.36
+
+    def __post_init__(self) -> None:
+        check_range(self, "gain", 0.0, 10.0)
+
+
+@dataclass
+class PhaseResetConfig:
+    """PR (eq. 7-8): threshold factor F_t, in units of mg/4."""
+
+    name: str = "pr"
+    threshold: float = 0.64
+
+    def __post_init__(self) -> None:
+        check_range(self, "threshold", 0.0, 10.0)
+
+
+@dataclass
+class NoFeedbackConfig:
+    name: str = "none"
+
+
+# --------------------------------------------------------------------------- scenario
+@dataclass
+class ScenarioConfig:
+    """S1-S4 as parameters, so they can also be combined or graded by override: S2 noise on
+    the sensed GRF, S3 a leg's hip2 and knee locked, S4 a payload (cpgexp.quadruped.scenarios)."""
+
+    name: str = "normal"
+    grf_noise_frac: float = 0.0
+    locked_leg: str = ""
+    payload_kg: float = 0.0
+    payload_offset_x_m: float = -0.1
+
+    def __post_init__(self) -> None:
+        check_range(self, "grf_noise_frac", 0.0, 5.0)
+        check_range(self, "payload_kg", 0.0, 5.0)
+        check_range(self, "payload_offset_x_m", -0.15, 0.15)
+        if self.locked_leg not in ("",) + LEGS:
+            raise ConfigError(f"scenario.locked_leg={self.locked_leg!r} is not a leg; "
+                              f"valid: '' (none), {', '.join(LEGS)}")
+
+
+# --------------------------------------------------------------------------- sim
+@dataclass
+class SimConfig:
+    """Rates, protocol and seeded trial-to-trial jitter: control (CPG, feedback, motors) at
+    control_hz, physics substeps below it."""
+
+    name: str = "pybullet"
+    control_hz: float = 60.0
+    physics_substeps: int = 4         # 240 Hz physics
+    solver_iterations: int = 50
+    grf_every_substep: bool = True    # false: one GRF sample per update (a force sensor at control_hz)
+    hold_updates: int = 270           # n0: held in the air, CPGs in phase, then released
+    duration_s: float = 40.0          # after release
+    cpg_jitter: float = 0.02          # std of a seeded perturbation of each CPG's initial outputs
+    release_jitter_m: float = 0.0     # seeded extra drop height, uniform in [0, this]
+
+    def __post_init__(self) -> None:
+        check_range(self, "control_hz", 1.0, 1000.0)
+        check_range(self, "physics_substeps", 1, 100)
+        check_range(self, "solver_iterations", 1, 1000)
+        check_range(self, "hold_updates", 0, 100000)
+        check_range(self, "duration_s", 0.0, 3600.0, low_open=True)
+        check_range(self, "cpg_jitter", 0.0, 0.5)
+        check_range(self, "release_jitter_m", 0.0, 0.1)
+
+
+@dataclass
+class MetricsConfig:
+    window: int = 50                  # N of eq. 12-13, updates
+    threshold: float = 0.7            # φ_t^std of eq. 15
+    printed_std: bool = False         # true: eq. 13 as printed, (1/N)·sqrt(Σ...)
+    target_gait: str = "trot"         # a key of cpgexp.metrics.GAITS
+    success_tolerance_rad: float = 0.6
+    last_s: float = 5.0               # the phase differences are averaged over the last seconds
+
+    def __post_init__(self) -> None:  # target_gait: checked against metrics.GAITS by config
+        check_range(self, "window", 2, 100000)
+        check_range(self, "threshold", 0.0, 10.0, low_open=True)
+        check_range(self, "last_s", 0.0, 3600.0, low_open=True)
+
+
+# --------------------------------------------------------------------------- robot: looper, biped3
+@dataclass
+class LooperConfig:
+    """Physical and timing parameters of the looper world.
+
+    Lengths are strokes of the URDF's prismatic joints: each body actuator spans 0.13 m
+    plus its extension (0.18 m at the full 0.05 m stroke); a pad pressed by `pad_press_m`
+    reaches `pad_press_m - 0.005` m below the wheels' contact line.
+    """
+
+    name: str = "looper"
+    link_mass_kg: float = 0.30           # head, centre, tail each (wheels and pads: 0.02 kg each, in the URDF)
+    body_stroke_m: float = 0.05          # each body actuator spans 0.13 m + stroke (0.18 m fully expanded)
+    body_force_n: float = 10.0
+    body_speed_mps: float = 0.1
+    pad_press_m: float = 0.02            # pad travel; 0.02 reaches 15 mm below the wheels' contact line
+    pad_force_n: float = 20.0
+    pad_speed_mps: float = 0.1
+    pad_friction: float = 1.0            # Bullet multiplies it with ground_friction
+    wheel_friction: float = 0.8          # grip for rolling (and against sliding sideways)
+    wheel_rolling_friction: float = 0.001
+    ground_friction: float = 1.0
+    initial_extension_jitter: float = 1.0  # start extension: half stroke ± jitter/2 of the stroke, seeded
+    control_hz: float = 20.0             # CPG, actor and actuator commands
+    physics_substeps: int = 8            # 160 Hz physics
+    episode_s: float = 45.0              # the world's time limit; learner.episode_s may not exceed it
+
+    def __post_init__(self) -> None:
+        check_range(self, "link_mass_kg", 0.05, 5.0)
+        check_range(self, "body_stroke_m", 0.005, 0.05)
+        check_range(self, "body_force_n", 0.1, 200.0)
+        check_range(self, "body_speed_mps", 0.001, 1.0)
+        check_range(self, "pad_press_m", 0.006, 0.02)
+        check_range(self, "pad_force_n", 0.1, 500.0)
+        check_range(self, "pad_speed_mps", 0.001, 1.0)
+        check_range(self, "pad_friction", 0.0, 5.0)
+        check_range(self, "wheel_friction", 0.0, 5.0)
+        check_range(self, "wheel_rolling_friction", 0.0, 0.1)
+        check_range(self, "ground_friction", 0.0, 5.0)
+        check_range(self, "initial_extension_jitter", 0.0, 1.0)
+        check_range(self, "control_hz", 1.0, 1000.0)
+        check_range(self, "physics_substeps", 1, 100)
+        check_range(self, "episode_s", 0.05, 3600.0)
+        if int(self.physics_substeps) != self.physics_substeps:
+            raise ValueError(f"robot.physics_substeps = {self.physics_substeps!r} must be an integer")
+
+    @property
+    def control_dt(self) -> float:
+        return 1.0 / self.control_hz
+
+
+@dataclass
+class Biped3Config:
+    """The robot and its episode rules. SI units; angles in rad."""
+
+    name: str = "biped3"
+    model: str = "analytic"              # analytic | pybullet
+    urdf: str = "urdf/biped3.urdf"       # a shipped model (cpgexp.resources.resolve_path)
+    leg_length_m: float = 1.0            # r
+    leg_mass_kg: float = 5.0             # m, lumped at r/2
+    hip_mass_kg: float = 15.0            # M_H
+    torso_mass_kg: float = 10.0          # M_T
+    torso_length_m: float = 0.5          # l, hip to torso mass
+    leg_inertia_kgm2: float = 0.0        # about the leg's mass centre (0 = lumped, the paper)
+    torso_inertia_kgm2: float = 0.0
+    gravity_m_s2: float = 9.81
+    control_hz: float = 100.0            # torques are held between control updates
+    analytic_dt_s: float = 0.001         # RK4 step of the analytic model
+    pybullet_dt_s: float = 0.0005        # PyBullet time step (semi-implicit Euler: smaller)
+    torque_limit_nm: float = 150.0
+    init_stance_rad: float = -0.2        # post-impact start: θ1 = this, θ2 = −this
+    init_torso_rad: float = 0.0
+    init_stance_rate_rad_s: float = 1.2
+    init_swing_rate_rad_s: float = 0.0
+    init_torso_rate_rad_s: float = 0.0
+    init_jitter_rad: float = 0.03        # uniform ± on θ1 (θ2 mirrors it) and θ3, per seed
+    init_jitter_rad_s: float = 0.15      # uniform ± on each rate, per seed
+    max_steps: int = 30                  # walking steps per episode
+    max_step_s: float = 2.0              # a step lasting longer counts as a fall (stalled)
+    min_step_rad: float = 0.05           # heel strike needs θ1 > this and θ2 < −this
+    fall_torso_rad: float = 1.0          # |θ3| beyond this is a fall
+    fall_leg_rad: float = 1.2            # |θ1| beyond this is a fall (hip near the ground)
+
+    def __post_init__(self) -> None:
+        if self.model not in BIPED_MODELS:
+            raise ValueError(f"Biped3Config.model={self.model!r} is not valid; "
+                             f"valid: {', '.join(BIPED_MODELS)}")
+        for name, high in (("leg_length_m", 5.0), ("torso_length_m", 5.0), ("leg_mass_kg", 500.0),
+                           ("hip_mass_kg", 500.0), ("torso_mass_kg", 500.0),
+                           ("gravity_m_s2", 100.0), ("control_hz", 10000.0),
+                           ("torque_limit_nm", 1e5), ("max_step_s", 60.0),
+                           ("fall_torso_rad", math.pi), ("fall_leg_rad", math.pi / 2)):
+            check_range(self, name, 0.0, high, low_open=True)
+        for name in ("leg_inertia_kgm2", "torso_inertia_kgm2"):
+            check_range(self, name, 0.0, 100.0)
+        period = 1.0 / self.control_hz
+        for name in ("analytic_dt_s", "pybullet_dt_s"):
+            check_range(self, name, 0.0, period, low_open=True)
+            ratio = period / getattr(self, name)
+            if abs(ratio - round(ratio)) > 1e-6:
+                raise ValueError(f"Biped3Config.{name}={getattr(self, name)!r} must divide the "
+                                 f"control period 1/control_hz={period:g} s")
+        for name in ("init_stance_rad", "init_torso_rad"):
+            check_range(self, name, -1.0, 1.0)
+        for name in ("init_stance_rate_rad_s", "init_swing_rate_rad_s", "init_torso_rate_rad_s"):
+            check_range(self, name, -10.0, 10.0)
+        check_range(self, "init_jitter_rad", 0.0, 0.5)
+        check_range(self, "init_jitter_rad_s", 0.0, 5.0)
+        check_range(self, "max_steps", 1, 100000)
+        if not isinstance(self.max_steps, int):
+            raise ValueError(f"Biped3Config.max_steps={self.max_steps!r} must be an integer")
+        check_range(self, "min_step_rad", 0.0, 1.0)
+
+
+# --------------------------------------------------------------------------- learner
+@dataclass
+class NoLearnerConfig:
+    name: str = "none"
+
+
+@dataclass
+class CpgActorCriticConfig:
+    """Hyper-parameters of the learner (defaults: the paper's protocol where it gives one)."""
+
+    name: str = "cpg_actor_critic"
+    episodes: int = 100
+    episode_s: float = 45.0
+    learning_rate: float = 1.0           # eta of eq. 4: theta += eta * w
+    noise_std: float = 0.1               # std of epsilon_1..3 in eq. 5
+    discount: float = 0.99               # gamma of the critic, per 50 ms control step (5 s horizon)
+    trace_decay: float = 0.0             # lambda of LSTD-Q(lambda)
+    basis_functions: int = 49            # 3 x 16 von Mises bumps on omega_i - omega_1, + a constant
+    basis_concentration: float = 3.0
+    ridge: float = 1e-3                  # Tikhonov term of the least-squares solve, per sample
+    initial_theta: tuple[float, ...] = PAPER_INITIAL_THETA  # the paper's
+    initial_state_std: float = 0.1       # CPG neurons start at N(0, std^2), seeded per episode
+    evaluation_seeds: int = 10           # before and after, the same seeded starts
+    moving_average_episodes: int = 30
+    quick_episodes: int = 4              # --quick caps episodes, episode_s and evaluation_seeds at these
+    quick_episode_s: float = 4.0
+    quick_evaluation_seeds: int = 5
+
+    def __post_init__(self) -> None:
+        self.initial_theta = tuple(float(t) for t in self.initial_theta)
+        check_range(self, "episodes", 1, 100_000)
+        check_range(self, "episode_s", 0.5, 3600.0)
+        check_range(self, "learning_rate", 0.0, 1e3)
+        check_range(self, "noise_std", 1e-6, 10.0)
+        check_range(self, "discount", 0.0, 1.0)
+        check_range(self, "trace_decay", 0.0, 1.0)
+        check_range(self, "basis_concentration", 0.01, 100.0)
+        check_range(self, "ridge", 0.0, 1e3)
+        check_range(self, "initial_state_std", 0.0, 1.0)
+        check_range(self, "evaluation_seeds", 1, 1000)
+        check_range(self, "moving_average_episodes", 1, 1000)
+        check_range(self, "quick_episodes", 1, 100_000)
+        check_range(self, "quick_episode_s", 0.5, 3600.0)
+        check_range(self, "quick_evaluation_seeds", 1, 1000)
+        if self.basis_functions < 4 or (self.basis_functions - 1) % 3 != 0:
+            raise ValueError(
+                f"learner.basis_functions = {self.basis_functions!r} is invalid; valid: 3k + 1 "
+                "for k >= 1 bumps per phase difference (the paper: 49 = 3 x 16 + 1)"
+            )
+        if len(self.initial_theta) != 6:
+            raise ValueError(
+                f"learner.initial_theta has {len(self.initial_theta)} values; valid: exactly 6"
+            )
+
+
+@dataclass
+class NnrlConfig:
+    """Actor-critic hyper-parameters, controller gains (eq. 6), reward and evaluation."""
+
+    name: str = "nnrl"
+    iterations: int = 150                # training episodes
+    quick_iterations: int = 6
+    quick_max_steps: int = 8             # walking steps per episode with --quick
+    hidden: int = 16                     # hidden units of each perceptron
+    actor_lr: float = 0.1
+    critic_lr: float = 0.01
+    gamma: float = 0.9                   # discount per walking step
+    exploration_std: float = 0.15        # σ of the actor's noise at the start (unit outputs)
+    exploration_std_final: float = 0.02  # σ at the last iteration (linear decay)
+    init_weight_scale: float = 0.1       # actor output-layer init scale: μ starts near 0
+    max_target_rad: float = 0.5          # |θ_d| bound
+    p_swing: float = 200.0               # N m / rad
+    k_swing: float = 20.0                # N m s / rad
+    p_torso: float = 500.0
+    k_torso: float = 60.0
+    torso_scale_rad: float = 0.8         # reward: 1 − (rms torso / this)²
+    fall_penalty: float = 2.0
+    eval_seeds: int = 5
+    eval_seed_offset: int = 1000         # evaluation seeds never seen in training
+    eval_models: list[str] = field(default_factory=lambda: ["analytic", "pybullet"])
+    walk_steps: int = 20                 # "walks": at least this many steps
+
+    def __post_init__(self) -> None:
+        for name, low, high in (("iterations", 1, 1e6), ("quick_iterations", 1, 1e4),
+                                ("quick_max_steps", 1, 1e4), ("hidden", 1, 4096),
+                                ("eval_seeds", 1, 1000), ("eval_seed_offset", 0, 1e9),
+                                ("walk_steps", 1, 1e6)):
+            check_range(self, name, low, high)
+            if not isinstance(getattr(self, name), int):
+                raise ValueError(f"NnrlConfig.{name}={getattr(self, name)!r} must be an integer")
+        for name in ("actor_lr", "critic_lr", "exploration_std", "init_weight_scale",
+                     "max_target_rad", "torso_scale_rad"):
+            check_range(self, name, 0.0, 10.0, low_open=True)
+        check_range(self, "gamma", 0.0, 1.0)
+        check_range(self, "exploration_std_final", 0.0, self.exploration_std)
+        for name in ("p_swing", "k_swing", "p_torso", "k_torso"):
+            check_range(self, name, 0.0, 1e5)
+        check_range(self, "fall_penalty", 0.0, 1e3)
+        bad = [m for m in self.eval_models if m not in BIPED_MODELS]
+        if bad or not self.eval_models:
+            raise ValueError(f"NnrlConfig.eval_models={self.eval_models!r} is not valid; "
+                             f"valid: a non-empty list of {', '.join(BIPED_MODELS)}")
+
+
+SCHEMAS: dict[str, dict[str, type]] = {
+    "robot": {"quadruped": QuadrupedConfig, "looper": LooperConfig, "biped3": Biped3Config},
+    "cpg": {"so2": SO2Config},
+    "feedback": {"pm": PhaseModulationConfig, "pr": PhaseResetConfig, "none": NoFeedbackConfig},
+    "scenario": {name: ScenarioConfig for name in ("normal", "noise", "damage", "load")},
+    "sim": {"pybullet": SimConfig},
+    "learner": {"none": NoLearnerConfig, "cpg_actor_critic": CpgActorCriticConfig,
+                "nnrl": NnrlConfig},
+}
+"""Per group, the schema of each option (keyed by the option's `name`)."""

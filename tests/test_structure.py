@@ -1,0 +1,108 @@
+"""The package's shape: no import cycle, a leaf schema module, yaml files that only differ."""
+
+import ast
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+from omegaconf import OmegaConf
+
+from cpgexp.resources import conf_dir
+from cpgexp.schema import SCHEMAS
+
+PACKAGE = Path(__file__).resolve().parents[1] / "cpgexp"
+
+
+def module_name(path: Path) -> str:
+    parts = path.relative_to(PACKAGE.parent).with_suffix("").parts
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
+def import_graph() -> dict[str, set[str]]:
+    """Every module of cpgexp -> the cpgexp modules it imports, at any depth of its code."""
+    modules = {module_name(p): p for p in PACKAGE.rglob("*.py")}
+    graph: dict[str, set[str]] = {}
+    for name, path in modules.items():
+        package = name if path.name == "__init__.py" else name.rpartition(".")[0]
+        targets: set[str] = set()
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.Import):
+                targets.update(alias.name for alias in node.names)
+            elif isinstance(node, ast.ImportFrom):
+                base = node.module or ""
+                if node.level:
+                    base = ".".join(package.split(".")[: len(package.split(".")) - node.level + 1]
+                                    + ([base] if base else []))
+                targets.add(base)
+                targets.update(f"{base}.{alias.name}" for alias in node.names)
+        graph[name] = {t for t in targets if t in modules and t != name}
+    return graph
+
+
+def cycles(graph: dict[str, set[str]]) -> list[list[str]]:
+    """One cycle per strongly connected component of more than one module (Tarjan)."""
+    index: dict[str, int] = {}
+    low: dict[str, int] = {}
+    stack: list[str] = []
+    found: list[list[str]] = []
+
+    def visit(node: str) -> None:
+        index[node] = low[node] = len(index)
+        stack.append(node)
+        for target in sorted(graph[node]):
+            if target not in index:
+                visit(target)
+                low[node] = min(low[node], low[target])
+            elif target in stack:
+                low[node] = min(low[node], index[target])
+        if low[node] == index[node]:
+            component = []
+            while True:
+                top = stack.pop()
+                component.append(top)
+                if top == node:
+                    break
+            if len(component) > 1:
+                found.append(sorted(component))
+
+    for node in sorted(graph):
+        if node not in index:
+            visit(node)
+    return found
+
+
+def test_the_cycle_finder_finds_a_cycle() -> None:
+    assert cycles({"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}) == [["a", "b", "c"]]
+
+
+def test_cpgexp_has_no_import_cycle() -> None:
+    graph = import_graph()
+    assert "cpgexp.schema" in graph["cpgexp.config"]  # the graph sees real imports
+    assert cycles(graph) == []
+
+
+def test_schema_is_a_leaf() -> None:
+    assert import_graph()["cpgexp.schema"] == set()
+
+
+def test_composing_imports_no_simulator() -> None:
+    code = ("import sys; from cpgexp.config import compose\n"
+            "for o in ([], ['robot=looper', 'learner=cpg_actor_critic'], ['robot=biped3', 'learner=nnrl']):\n"
+            "    compose(o)\n"
+            "print(sorted(m for m in ('pybullet', 'mujoco') if m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]"
+
+
+GROUP_FILES = sorted(p for p in conf_dir().glob("*/*.yaml") if p.parent.name in SCHEMAS)
+
+
+@pytest.mark.parametrize("path", GROUP_FILES, ids=lambda p: f"{p.parent.name}/{p.stem}")
+def test_yaml_holds_only_what_differs_from_its_schema(path: Path) -> None:
+    group = path.parent.name
+    values = OmegaConf.to_container(OmegaConf.load(path))
+    values.pop("defaults")
+    default = SCHEMAS[group][path.stem]()
+    same = [key for key, value in values.items() if getattr(default, key) == value]
+    assert same == [], f"{path.name} repeats the schema's defaults for {same}"
