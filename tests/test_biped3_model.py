@@ -115,6 +115,6 @@ def test_missing_urdf_names_path():
 
 def test_seeded_reset_is_reproducible():
     robot = make_biped3(Biped3Config())
-    a, b, c = robot.reset(3), robot.reset(3), robot.reset(4)
+    a, b, c = robot.reset(3).state, robot.reset(3).state, robot.reset(4).state
     assert np.array_equal(a, b) and not np.array_equal(a, c)
     assert a[1] == -a[0] and math.isfinite(a.sum())

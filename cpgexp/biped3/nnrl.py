@@ -110,7 +110,7 @@ def run_episode(robot: Biped3Robot, actor: MLP, cfg: NnrlConfig, seed: int, max_
     Returns the episode's numbers; with record=True also every control tick and every
     post-impact state (the Poincaré section).
     """
-    x = robot.reset(seed)
+    x = robot.reset(seed).state
     ret = disc = 0.0
     n_decisions = 0
     deltas: list[float] = []

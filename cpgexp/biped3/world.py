@@ -17,11 +17,11 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 
 from cpgexp.biped3 import analytic as am
-from cpgexp.engines.session import silenced_stdio
 from cpgexp.resources import resolve_path
 from cpgexp.schema import BIPED_MODELS as MODELS
 from cpgexp.schema import Biped3Config
@@ -48,6 +48,14 @@ def initial_state(cfg: Biped3Config, seed: int | None) -> np.ndarray:
     return np.concatenate([[th1, -th1, th3], rates])
 
 
+class BipedObservation(NamedTuple):
+    """The state in the paper's labels, and whether this control period ended in heel strike
+    (the step returned right after the impact map, with the legs relabelled)."""
+
+    state: np.ndarray
+    impact: bool
+
+
 class Biped3Robot:
     """Common episode bookkeeping: Gymnasium-like reset/step, heel strikes, falls."""
 
@@ -60,16 +68,16 @@ class Biped3Robot:
         self.steps = 0
         self.stance_foot_x = 0.0
 
-    def reset(self, seed: int | None = None, state: np.ndarray | None = None) -> np.ndarray:
+    def reset(self, seed: int | None = None, state: np.ndarray | None = None) -> BipedObservation:
         """Start an episode from initial_state(cfg, seed), or from an explicit state."""
         x = initial_state(self.cfg, seed) if state is None else np.asarray(state, dtype=float)
         self.time_s = self.step_time_s = 0.0
         self.steps = 0
         self.stance_foot_x = 0.0
         self._set_state(x)
-        return self.state.copy()
+        return BipedObservation(self.state.copy(), False)
 
-    def step(self, torques: np.ndarray) -> tuple[np.ndarray, bool]:
+    def step(self, torques: np.ndarray) -> BipedObservation:
         """Hold the (clipped) torques for one control period, or until heel strike."""
         u = np.clip(np.asarray(torques, dtype=float), -self.cfg.torque_limit_nm,
                     self.cfg.torque_limit_nm)
@@ -77,7 +85,7 @@ class Biped3Robot:
         if impact:
             self.steps += 1
             self.step_time_s = 0.0
-        return self.state.copy(), impact
+        return BipedObservation(self.state.copy(), impact)
 
     @property
     def fallen(self) -> bool:
@@ -142,16 +150,15 @@ class PyBulletBiped3(Biped3Robot):
     _JOINTS = ("slide_x", "slide_z", "torso_pitch", "hip_a", "hip_b")
 
     def __init__(self, cfg: Biped3Config) -> None:
-        import pybullet
-        from pybullet_utils.bullet_client import BulletClient
+        from cpgexp.engines.pybullet import PyBulletSession, pybullet
 
         super().__init__(cfg)
         path = resolve_path(cfg.urdf)
         if not path.is_file():
             raise FileNotFoundError(f"biped3 URDF not found: {path}")
         self._pb = pybullet
-        with silenced_stdio():
-            self.client = BulletClient(connection_mode=pybullet.DIRECT)
+        self.session = PyBulletSession()
+        self.client = self.session.client
         c = self.client
         c.setGravity(0.0, 0.0, -cfg.gravity_m_s2)
         c.setTimeStep(cfg.pybullet_dt_s)
@@ -263,9 +270,7 @@ class PyBulletBiped3(Biped3Robot):
         return False
 
     def close(self) -> None:
-        if self.client is not None:
-            self.client.disconnect()
-            self.client = None
+        self.session.close()
 
 
 def make_biped3(cfg: Biped3Config) -> Biped3Robot:

@@ -1,6 +1,11 @@
-"""PyBullet world with the Lilibot-like quadruped: the only place the quadruped meets pybullet.
+"""PyBullet: the session every PyBullet world opens, and the quadruped's PyBullet world.
 
-One control update = `physics_substeps` physics steps. Per update the world returns what a
+PyBulletSession is the one place a PyBullet client is created (with the engine's startup
+chatter silenced) and closed; the looper and biped worlds use it too.
+
+QuadrupedWorld is the engine side of the quadruped (cpgexp.quadruped.world.Quadruped puts the
+World contract over it): hold_in_air, release, set_joint_positions, step, foot_depth, close,
+robot_mass and total_mass, the interface a MuJoCo quadruped world offers as well. One control update = `physics_substeps` physics steps. Per update the world returns what a
 real robot's sensors would give: the GRF of each foot (normal contact force with the
 ground; averaged over every substep, or sampled at the update's last substep like a force
 sensor read at the control rate, which is enough once the foot pads are compliant and the
@@ -10,28 +15,34 @@ every joint.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
-import pybullet
-import pybullet_data
-from pybullet_utils.bullet_client import BulletClient
 
-from cpgexp.schema import LEGS, QuadrupedConfig, ScenarioConfig, SimConfig
+from cpgexp.engines import silenced_stdio
+from cpgexp.quadruped.model import JOINTS_PER_LEG, Observation
+from cpgexp.quadruped.scenarios import LOCKED_JOINT_TORQUE_NM, locked_joints, payload
 from cpgexp.resources import resolve_path
-from cpgexp.engines.session import silenced_stdio
+from cpgexp.schema import LEGS, QuadrupedConfig, ScenarioConfig, SimConfig
+from cpgexp.world import GRAVITY
 
-GRAVITY = 9.81
-JOINTS_PER_LEG = ("hip1", "hip2", "knee")
+with silenced_stdio():  # pybullet prints its build time on import
+    import pybullet
+    import pybullet_data
+    from pybullet_utils.bullet_client import BulletClient
 
 
-@dataclass
-class Observation:
-    grf: np.ndarray  # (4,) newtons, per leg in LEGS order
-    joint_torque: np.ndarray  # (12,) N·m, leg-major (hip1, hip2, knee)
-    joint_velocity: np.ndarray  # (12,) rad/s
-    base_position: np.ndarray  # (3,) m
-    base_rpy: np.ndarray  # (3,) rad
+class PyBulletSession:
+    """One PyBullet physics client of its own per world (DIRECT, or GUI to watch), so worlds
+    in one process never share state; close() disconnects it and is safe to call twice."""
+
+    def __init__(self, gui: bool = False) -> None:
+        with silenced_stdio():
+            self.client: BulletClient | None = BulletClient(
+                connection_mode=pybullet.GUI if gui else pybullet.DIRECT)
+
+    def close(self) -> None:
+        if self.client is not None:
+            self.client.disconnect()
+            self.client = None
 
 
 class QuadrupedWorld:
@@ -41,9 +52,8 @@ class QuadrupedWorld:
         if not urdf.is_file():
             raise FileNotFoundError(f"robot.urdf: no such file: {urdf}")
         self.robot_cfg, self.scenario, self.sim = robot, scenario, sim
-        with silenced_stdio():
-            self.client = BulletClient(connection_mode=pybullet.GUI if gui else pybullet.DIRECT)
-        c = self.client
+        self.session = PyBulletSession(gui)
+        c = self.client = self.session.client
         c.setAdditionalSearchPath(pybullet_data.getDataPath())
         c.setGravity(0, 0, -GRAVITY)
         c.setPhysicsEngineParameter(fixedTimeStep=1.0 / (sim.control_hz * sim.physics_substeps),
@@ -72,12 +82,10 @@ class QuadrupedWorld:
         self._hold = None
         self._leg_of_link = np.full(c.getNumJoints(self.body) + 1, -1)
         self._leg_of_link[self.foot_links + 1] = np.arange(len(LEGS))
-        self._locked = np.zeros((len(LEGS), 3), dtype=bool)
-        if scenario.locked_leg:
-            leg = LEGS.index(scenario.locked_leg)
-            self._locked[leg, 1:] = True  # hip2 and knee of that leg
-        if scenario.payload_kg > 0:
-            self._add_payload(scenario.payload_kg, scenario.payload_offset_x_m)
+        self._locked = locked_joints(scenario)
+        self._payload = payload(scenario)
+        if self._payload is not None:
+            self._add_payload()
         # BulletClient builds a new partial on every attribute access: bind the per-update
         # calls once (a tenth of the controller's cost otherwise)
         self._step_simulation = c.stepSimulation
@@ -97,25 +105,25 @@ class QuadrupedWorld:
     def total_mass(self) -> float:
         return self.robot_mass + self.payload_mass
 
-    def _add_payload(self, mass: float, offset_x: float) -> None:
-        c = self.client
-        size = np.array([0.08, 0.10, 0.03])
-        shape = c.createCollisionShape(pybullet.GEOM_BOX, halfExtents=(size / 2).tolist())
-        visual = c.createVisualShape(pybullet.GEOM_BOX, halfExtents=(size / 2).tolist(),
-                                     rgbaColor=[0.8, 0.3, 0.2, 1])
-        on_top = [offset_x, 0.0, 0.025 + size[2] / 2]
-        self.payload = c.createMultiBody(mass, shape, visual, basePosition=on_top)
+    def _add_payload(self) -> None:
+        """S4: the payload box, welded to the body at its place."""
+        c, load = self.client, self._payload
+        half = (np.array(load.size_m) / 2).tolist()
+        shape = c.createCollisionShape(pybullet.GEOM_BOX, halfExtents=half)
+        visual = c.createVisualShape(pybullet.GEOM_BOX, halfExtents=half, rgbaColor=[0.8, 0.3, 0.2, 1])
+        on_top = list(load.centre_m)
+        self.payload = c.createMultiBody(load.mass_kg, shape, visual, basePosition=on_top)
         c.createConstraint(self.body, -1, self.payload, -1, pybullet.JOINT_FIXED, [0, 0, 0],
                            on_top, [0, 0, 0])
-        self.payload_mass = mass
+        self.payload_mass = load.mass_kg
 
     def hold_in_air(self, height: float) -> None:
         """Fix the body at `height` (legs free to move), as the paper's initialisation does."""
         c = self.client
         c.resetBasePositionAndOrientation(self.body, [0, 0, height], [0, 0, 0, 1])
-        if self.scenario.payload_kg > 0:
-            offset = [self.scenario.payload_offset_x_m, 0.0, height + 0.04]
-            c.resetBasePositionAndOrientation(self.payload, offset, [0, 0, 0, 1])
+        if self._payload is not None:
+            x, y, z = self._payload.centre_m
+            c.resetBasePositionAndOrientation(self.payload, [x, y, height + z], [0, 0, 0, 1])
         self._hold = c.createConstraint(self.body, -1, -1, -1, pybullet.JOINT_FIXED, [0, 0, 0],
                                         [0, 0, 0], [0, 0, height])
         c.changeConstraint(self._hold, maxForce=1e4)
@@ -148,7 +156,7 @@ class QuadrupedWorld:
         if locked_pose is not None and self._locked.any():
             locked_targets = self._targets(locked_pose)
             targets = np.where(self._locked, locked_targets, targets)
-            forces = np.where(self._locked, 100.0, forces)
+            forces = np.where(self._locked, LOCKED_JOINT_TORQUE_NM, forces)
         self._motor_control(
             self.body, self.joint_list, pybullet.POSITION_CONTROL,
             targetPositions=targets.ravel().tolist(), forces=forces.ravel().tolist(),
@@ -193,6 +201,4 @@ class QuadrupedWorld:
         return position[2] - lowest
 
     def close(self) -> None:
-        if self.client is not None:
-            self.client.disconnect()
-            self.client = None
+        self.session.close()

@@ -18,12 +18,10 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
-import pybullet
-from pybullet_utils.bullet_client import BulletClient
-
-from cpgexp.engines.session import silenced_stdio
+from cpgexp.engines.pybullet import PyBulletSession, pybullet
 from cpgexp.resources import urdf_dir
 from cpgexp.schema import LooperConfig
+from cpgexp.world import GRAVITY
 
 URDF_PATH = urdf_dir() / "looper.urdf"
 
@@ -31,7 +29,6 @@ BODY_JOINTS = ("body_front", "body_rear")
 FRONT_PAD_JOINTS = ("head_pad_left", "head_pad_right")
 HIND_PAD_JOINTS = ("tail_pad_left", "tail_pad_right")
 LINK_JOINTS = {"head": "body_front", "tail": "body_rear"}  # the base link is the centre
-GRAVITY = 9.81
 WHEEL_RADIUS_M = 0.03  # as in the URDF: the axle height when resting on the wheels
 
 
@@ -43,8 +40,8 @@ class LooperWorld:
             raise FileNotFoundError(f"looper URDF not found: {urdf_path}")
         self.config = config
         self.urdf_path = Path(urdf_path)
-        with silenced_stdio():
-            self.client = BulletClient(connection_mode=pybullet.DIRECT)
+        self.session = PyBulletSession()
+        self.client = self.session.client
         self._build()
         self.joints = {
             self.client.getJointInfo(self.robot, j)[1].decode(): j
@@ -158,7 +155,5 @@ class LooperWorld:
 
     def close(self) -> None:
         """Disconnect the client (safe to call twice)."""
-        if self.client is not None:
-            self.client.disconnect()
-            self.client = None
+        self.session.close()
 

@@ -1,15 +1,10 @@
-"""Perturbation scenarios S1-S4 (paper Table 2).
-
-S2's noise is added to the *sensed* GRF only (what the feedback sees), never to the
-physics. Its standard deviation is a fraction of the largest GRF one leg carries in a
-trot, taken as half the body weight (two legs in stance carry the robot).
-S3 (locked joints) and S4 (payload) act on the physics and live in engines/pybullet.py.
-"""
+"""The quadruped's sensors as the controller reads them (S2's noise: quadruped.scenarios)."""
 
 from __future__ import annotations
 
 import numpy as np
 
+from cpgexp.quadruped.scenarios import grf_noise_std_n
 from cpgexp.schema import ScenarioConfig
 
 
@@ -20,7 +15,7 @@ class GrfSensor:
 
     def __init__(self, scenario: ScenarioConfig, body_weight_n: float, rng: np.random.Generator,
                  filter_weight: float = 1.0) -> None:
-        self.noise_std_n = scenario.grf_noise_frac * body_weight_n / 2.0
+        self.noise_std_n = grf_noise_std_n(scenario, body_weight_n)
         self.rng = rng
         self.filter_weight = filter_weight
         self.filtered: np.ndarray | None = None

@@ -18,10 +18,10 @@ from cpgexp.feedback import Feedback, NoFeedback
 from cpgexp.feedback.phase_modulation import PhaseModulation
 from cpgexp.feedback.phase_reset import PhaseReset
 from cpgexp.metrics import cost_of_transport, gait_metrics, mechanical_power
-from cpgexp.quadruped.motor_map import MotorMap
-from cpgexp.engines.pybullet import GRAVITY, QuadrupedWorld
 from cpgexp.quadruped.sensors import GrfSensor
+from cpgexp.quadruped.world import Quadruped
 from cpgexp.schema import LEGS
+from cpgexp.world import GRAVITY
 
 
 @dataclass
@@ -63,20 +63,13 @@ def simulate(cfg: ExperimentConfig, gui: bool = False) -> tuple[Trace, dict]:
     start = np.tile(limit_cycle_state(weights, cfg.cpg.bias)[:, None], (1, len(LEGS)))
     start = start + rng.normal(0.0, sim.cpg_jitter, start.shape) if sim.cpg_jitter > 0 else start
     cpg = SO2Oscillators(weights, cfg.cpg.bias, start)
-    motor_map = MotorMap(cfg.robot)
-    locked_pose = motor_map(np.zeros((2, len(LEGS))))  # a damaged leg stays at its offsets
-    world = QuadrupedWorld(cfg.robot, cfg.scenario, sim, gui=gui)
+    world = Quadruped(cfg.robot, cfg.scenario, sim, gui=gui)
     try:
+        motor_map = world.motor_map
         body_weight_n = world.robot_mass * GRAVITY
         feedback = make_feedback(cfg, body_weight_n)
         sensor = GrfSensor(cfg.scenario, body_weight_n, rng, cfg.robot.grf_filter)
-        cycle = np.stack([motor_map(np.array([[np.sin(p)], [np.cos(p)]]) * 0.9)
-                          for p in np.linspace(0, 2 * np.pi, 24, endpoint=False)])
-        reach = max(world.foot_depth(pose) for pose in cycle)
-        standing_height = world.foot_depth(locked_pose)
-        jitter = rng.uniform(0.0, sim.release_jitter_m) if sim.release_jitter_m > 0 else 0.0
-        world.hold_in_air(reach + cfg.robot.release_height_m + jitter)
-        world.set_joint_positions(motor_map(cpg.outputs))
+        world.reset(cfg.seed, motor_map(cpg.outputs))
 
         hold = sim.hold_updates
         total = hold + int(round(sim.duration_s * sim.control_hz))
@@ -84,9 +77,7 @@ def simulate(cfg: ExperimentConfig, gui: bool = False) -> tuple[Trace, dict]:
                       np.empty((total, 12)), np.empty((total, 12)), np.empty((total, 3)),
                       np.empty((total, 3)))
         for n in range(total):
-            if n == hold:
-                world.release()
-            obs = world.step(motor_map(cpg.outputs), locked_pose)
+            obs = world.step(motor_map(cpg.outputs))
             sensed = sensor(obs.grf)
             trace.cpg_outputs[n] = cpg.outputs
             trace.grf[n] = sensed
@@ -96,7 +87,7 @@ def simulate(cfg: ExperimentConfig, gui: bool = False) -> tuple[Trace, dict]:
             trace.base_rpy[n] = obs.base_rpy
             cpg.step(feedback(sensed, cpg))
         facts = {"robot_mass": world.robot_mass, "total_mass": world.total_mass,
-                 "standing_height": standing_height}
+                 "standing_height": world.standing_height}
     finally:
         world.close()
     return trace, facts

@@ -1,0 +1,41 @@
+"""What every engine's quadruped is: its joints and what one control update observes."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Protocol
+
+import numpy as np
+
+JOINTS_PER_LEG = ("hip1", "hip2", "knee")  # URDF joints are named <leg>_<joint>, legs in LEGS
+
+
+@dataclass
+class Observation:
+    """What a real robot's sensors give per control update."""
+
+    grf: np.ndarray  # (4,) newtons, per leg in LEGS order
+    joint_torque: np.ndarray  # (12,) N·m, leg-major (hip1, hip2, knee)
+    joint_velocity: np.ndarray  # (12,) rad/s
+    base_position: np.ndarray  # (3,) m
+    base_rpy: np.ndarray  # (3,) rad
+
+
+class QuadrupedEngine(Protocol):
+    """What an engine's quadruped world offers (engines.pybullet.QuadrupedWorld and its
+    MuJoCo twin); quadruped.world.Quadruped builds the episode protocol from these."""
+
+    robot_mass: float
+    total_mass: float
+
+    def hold_in_air(self, height: float) -> None: ...
+
+    def release(self) -> None: ...
+
+    def set_joint_positions(self, hip2_knee: np.ndarray) -> None: ...
+
+    def step(self, hip2_knee: np.ndarray, locked_pose: np.ndarray | None = None) -> Observation: ...
+
+    def foot_depth(self, hip2_knee: np.ndarray) -> float: ...
+
+    def close(self) -> None: ...

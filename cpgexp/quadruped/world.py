@@ -1,0 +1,86 @@
+"""The quadruped behind the World contract, over any engine's QuadrupedWorld.
+
+The paper's protocol belongs to the world, not to the controller: reset(seed) holds the body
+in the air, high enough that no foot touches the ground anywhere in the gait cycle, with the
+joints at the start pose; step(action) commands hip2/knee targets (2, 4) for one control
+update, and the update after `sim.hold_updates` of them releases the body onto the ground.
+The engine (sim.name) only has to offer the primitives of engines.pybullet.QuadrupedWorld.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from cpgexp.quadruped.model import Observation, QuadrupedEngine
+from cpgexp.quadruped.motor_map import MotorMap
+from cpgexp.schema import LEGS, QuadrupedConfig, ScenarioConfig, SimConfig
+
+CYCLE_SAMPLES = 24  # poses along the gait cycle whose lowest foot sets the drop height
+CYCLE_AMPLITUDE = 0.9  # of the unit CPG circle: a little beyond the SO(2) limit cycle (0.88)
+
+
+def make_engine(robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig,
+                gui: bool = False) -> QuadrupedEngine:
+    """The engine world `sim.name` selects (imported here, so only the one in use is loaded)."""
+    if sim.name == "pybullet":
+        from cpgexp.engines.pybullet import QuadrupedWorld
+
+        return QuadrupedWorld(robot, scenario, sim, gui=gui)
+    raise ValueError(f"sim={sim.name!r} has no quadruped engine; valid: pybullet")
+
+
+class Quadruped:
+    """reset(seed, pose) -> Observation, step(hip2_knee) -> Observation, close()."""
+
+    def __init__(self, robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig,
+                 gui: bool = False) -> None:
+        self.robot, self.sim = robot, sim
+        self.motor_map = MotorMap(robot)
+        self.locked_pose = self.motor_map(np.zeros((2, len(LEGS))))  # S3 holds the offsets
+        self.engine = make_engine(robot, scenario, sim, gui)
+        self.standing_height = float("nan")
+        self._updates: int | None = None
+
+    @property
+    def robot_mass(self) -> float:
+        return self.engine.robot_mass
+
+    @property
+    def total_mass(self) -> float:
+        return self.engine.total_mass
+
+    def reset(self, seed: int, pose: np.ndarray | None = None) -> Observation:
+        """Hold the body in the air at the drop height (+ the seeded `sim.release_jitter_m`)
+        with the joints at `pose` (2, 4), the locked pose if None, at rest.
+
+        Once per world: an engine keeps contact and solver state across a reset, so a new
+        episode needs a new world to be a function of its seed alone."""
+        if self._updates is not None:
+            raise RuntimeError("Quadruped.reset: one episode per world; make a new Quadruped")
+        rng = np.random.default_rng(seed)
+        engine, robot, sim = self.engine, self.robot, self.sim
+        phases = np.linspace(0, 2 * np.pi, CYCLE_SAMPLES, endpoint=False)
+        cycle = [self.motor_map(np.array([[np.sin(p)], [np.cos(p)]]) * CYCLE_AMPLITUDE)
+                 for p in phases]
+        reach = max(engine.foot_depth(p) for p in cycle)
+        self.standing_height = engine.foot_depth(self.locked_pose)
+        jitter = rng.uniform(0.0, sim.release_jitter_m) if sim.release_jitter_m > 0 else 0.0
+        height = reach + robot.release_height_m + jitter
+        engine.hold_in_air(height)
+        engine.set_joint_positions(self.locked_pose if pose is None else pose)
+        self._updates = 0
+        return Observation(grf=np.zeros(len(LEGS)), joint_torque=np.zeros(3 * len(LEGS)),
+                           joint_velocity=np.zeros(3 * len(LEGS)),
+                           base_position=np.array([0.0, 0.0, height]), base_rpy=np.zeros(3))
+
+    def step(self, hip2_knee: np.ndarray) -> Observation:
+        """One control update with these joint targets (S3's locked joints keep theirs)."""
+        if self._updates is None:
+            raise RuntimeError("Quadruped.step before reset")
+        if self._updates == self.sim.hold_updates:
+            self.engine.release()
+        self._updates += 1
+        return self.engine.step(hip2_knee, self.locked_pose)
+
+    def close(self) -> None:
+        self.engine.close()
