@@ -10,14 +10,17 @@ of one worker over many consecutive trials.
 from __future__ import annotations
 
 import concurrent.futures as cf
+import csv
 import multiprocessing
 import resource
 import time
+from pathlib import Path
 from typing import Callable
 
 from cpgexp.config import ExperimentConfig, compose
 from cpgexp.executors import run_local
-from cpgexp.studies import TrialSpec, run_spec
+from cpgexp.studies.grid import TrialSpec
+from cpgexp.studies.study import run_spec
 
 
 def raw_steps_per_s(cfg: ExperimentConfig, steps: int = 2400) -> float:
@@ -119,3 +122,14 @@ def run_bench(overrides: list[str], trials: int = 6, memory_trials: int = 200,
     figures["rss_growth_mb"] = last - warm
     figures["memory_trials"] = memory_trials
     return figures
+
+
+def write_bench(folder: Path, figures: dict[str, float]) -> Path:
+    """bench.csv: one (metric, value) row per figure."""
+    path = folder / "bench.csv"
+    with path.open("w", newline="") as f:
+        writer = csv.writer(f)
+        writer.writerow(["metric", "value"])
+        for metric, value in figures.items():
+            writer.writerow([metric, f"{value:.6g}"])
+    return path

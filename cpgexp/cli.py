@@ -8,16 +8,20 @@ from __future__ import annotations
 
 import math
 import sys
+from contextlib import contextmanager
 from pathlib import Path
-from typing import Optional
+from typing import Iterator, Optional
 
 import typer
 from rich.console import Console
 from rich.table import Table
 
 from cpgexp.config import ConfigError, ExperimentConfig, compose
-from cpgexp.resources import conf_dir, resolve_path
-from cpgexp.results import ResultsError, TrialTable, columns_for, git_commit, new_run_dir
+from cpgexp.results import ResultsError, new_run_dir
+from cpgexp.studies.grid import QUICK
+from cpgexp.studies.study import (Study, check_robot_files, check_trial_robot, check_workers,
+                                  open_study, resume_study, run_single, summarise)
+from cpgexp.studies.study import report as report_study
 
 app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
                   help="Reproducible CPG + sensory-feedback locomotion experiments in PyBullet.")
@@ -26,8 +30,6 @@ app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_
 console = Console() if sys.stdout.isatty() else Console(width=120)
 errors = Console(stderr=True)
 
-QUICK = ["sim.duration_s=5", "sim.hold_updates=60"]
-STUDY_DIR_FILE = "study.yaml"
 OverridesArg = typer.Argument(None, help="Hydra overrides, e.g. feedback=pr seed=3",
                               show_default=False)
 
@@ -38,12 +40,19 @@ def fail(message: str) -> None:
     raise typer.Exit(2)
 
 
-def load_config(overrides: list[str] | None) -> ExperimentConfig:
+@contextmanager
+def refusals() -> Iterator[None]:
+    """Turn the library's refusals (a bad value, an unusable folder) into fail()."""
     try:
-        cfg = compose(overrides or [])
-    except ConfigError as exc:
+        yield
+    except (ConfigError, ResultsError) as exc:
         fail(str(exc))
-    check_robot_files(cfg)
+
+
+def load_config(overrides: list[str] | None) -> ExperimentConfig:
+    with refusals():
+        cfg = compose(overrides or [])
+        check_robot_files(cfg.to_dict())
     return cfg
 
 
@@ -64,20 +73,9 @@ def load_saved_config(path: Path, overrides: list[str]) -> ExperimentConfig:
         fail(f"--config {path}: {exc}")
     except Exception as exc:  # not YAML, or not a mapping
         fail(f"--config {path}: not a cpgexp config ({' '.join(str(exc).split())})")
-    check_robot_files(cfg)
+    with refusals():
+        check_robot_files(cfg.to_dict())
     return cfg
-
-
-def check_robot_files(cfg: ExperimentConfig) -> None:
-    """The robot's URDF must exist before anything is run or written."""
-    urdf = getattr(cfg.robot, "urdf", None)
-    if urdf is not None:
-        check_urdf(urdf)
-
-
-def check_urdf(urdf: str) -> None:
-    if not resolve_path(urdf).is_file():
-        fail(f"robot.urdf={urdf!r}: file not found ({resolve_path(urdf)})")
 
 
 def _fmt(value: object) -> str:
@@ -110,24 +108,15 @@ def run(
                                           help="re-run a saved config.yaml exactly (no overrides)"),
 ) -> None:
     """Run one trial, print its metrics and write trials.csv + config.yaml."""
-    from cpgexp.quadruped.trial import run_trial
-
     overrides = list(overrides or [])
     if quick:
         overrides = QUICK + overrides
     cfg = load_saved_config(config, overrides) if config is not None else load_config(overrides)
-    try:
-        folder = new_run_dir("run", out, cfg.key())
-    except ResultsError as exc:
-        fail(str(exc))
-    (folder / "config.yaml").write_text(cfg.to_yaml())
-    with console.status(f"trial {cfg.key()}: {cfg.feedback.name}, {cfg.scenario.name}, "
-                        f"seed {cfg.seed}, {cfg.sim.duration_s:g} s"):
-        row, series = run_trial(cfg, commit=git_commit())
-    with TrialTable(folder / "trials.csv", columns_for()) as table:
-        table.add(row)
-    if trace and series is not None:
-        series.save(folder / "trace.npz")
+    with refusals():
+        check_trial_robot(cfg.to_dict(), "run")
+        with console.status(f"trial {cfg.key()}: {cfg.feedback.name}, {cfg.scenario.name}, "
+                            f"seed {cfg.seed}, {cfg.sim.duration_s:g} s"):
+            row, folder = run_single(cfg, out, trace=trace, gui=gui)
     console.print(metrics_table(row, f"{cfg.feedback.name} · {cfg.scenario.name} · seed {cfg.seed}"))
     console.print(f"results: {folder}")
     if row["status"] == "error":
@@ -142,126 +131,54 @@ def show_config(overrides: Optional[list[str]] = OverridesArg) -> None:
     console.print(f"# trial_key: {cfg.key()}", highlight=False, markup=False)
 
 
-def _study_preset(overrides: list[str]) -> tuple[list[str], int | None]:
-    """Expand a `study=NAME` pseudo-override into the preset's overrides and trial count."""
-    from omegaconf import OmegaConf
-
-    presets = sorted(p.stem for p in (conf_dir() / "study").glob("*.yaml"))
-    chosen = [o for o in overrides if o.startswith("study=")]
-    rest = [o for o in overrides if not o.startswith("study=")]
-    if not chosen:
-        return rest, None
-    name = chosen[-1].split("=", 1)[1]
-    if name not in presets:
-        fail(f"study={name!r} is unknown; valid: {', '.join(presets)}")
-    preset = OmegaConf.load(conf_dir() / "study" / f"{name}.yaml")
-    return list(preset.overrides) + rest, int(preset.trials)
-
-
 def run_study(command: str, overrides: list[str], trials: int | None, jobs: int | None,
-              executor: str, out: Path | None, resume: Path | None, quick: bool) -> Path:
-    """Build, run (or resume) and summarise a study; returns its folder."""
-    import os
-
-    from omegaconf import OmegaConf
-
-    from cpgexp.executors import EXECUTORS
-    from cpgexp.studies import build_specs, done_keys, trial_key
-
-    if executor not in EXECUTORS:
-        fail(f"--executor {executor!r} is unknown; valid: {', '.join(EXECUTORS)}")
-    jobs = jobs if jobs is not None else (os.cpu_count() or 1)
-    if jobs < 1:
-        fail(f"--jobs {jobs}: must be at least 1")
-    if resume is not None:
-        saved = resume / STUDY_DIR_FILE
-        if not saved.is_file():
-            fail(f"--resume {resume}: no {STUDY_DIR_FILE} there (not a cpgexp study folder)")
-        meta = OmegaConf.to_container(OmegaConf.load(saved))
-        folder, overrides, trials = resume, list(meta["overrides"]), int(meta["trials"])
-        command = meta["command"]
-    else:
-        overrides, preset_trials = _study_preset(overrides)
-        trials = trials if trials is not None else (preset_trials or 15)
-        if quick:
-            overrides = QUICK + overrides
-    commit = git_commit()
+              executor: str, out: Path | None, resume: Path | None, quick: bool) -> None:
+    """Open (or resume) a study, run its missing trials under a progress bar, summarise."""
+    with refusals():
+        jobs = check_workers(jobs, executor)
+        study = (resume_study(resume) if resume is not None
+                 else open_study(command, overrides, trials, out, quick))
     try:
-        specs, swept = build_specs(overrides, trials, command, commit)
-    except ConfigError as exc:
-        fail(str(exc))
-    for urdf in sorted({str(spec.config["robot"].get("urdf")) for spec in specs} - {"None"}):
-        check_urdf(urdf)
-    if resume is None:
-        try:
-            folder = new_run_dir(command, out, _hash(overrides, trials))
-        except ResultsError as exc:
-            fail(str(exc))
-        (folder / STUDY_DIR_FILE).write_text(OmegaConf.to_yaml(OmegaConf.create(
-            {"command": command, "overrides": overrides, "trials": trials, "swept": swept})))
-        (folder / "config.yaml").write_text(OmegaConf.to_yaml(OmegaConf.create(specs[0].config)))
-    finished = done_keys(folder / "trials.csv")
-    todo = [spec for spec in specs if trial_key(spec) not in finished]
-    console.print(f"{command}: {len(specs)} trials ({len(specs) - len(todo)} already done), "
-                  f"{jobs} {executor} worker(s) -> {folder}")
-    _run_with_progress(todo, swept, jobs, executor, folder)
-    _summarise(folder, swept)
-    return folder
+        todo = study.pending()
+        console.print(f"{study.command}: {len(study.specs)} trials "
+                      f"({len(study.specs) - len(todo)} already done), "
+                      f"{jobs} {executor} worker(s) -> {study.folder}")
+        _run_with_progress(study, todo, jobs, executor)
+        summary, figures = summarise(study.folder, study.swept)
+    finally:
+        study.close()
+    print_summary(summary, figures, study.swept, study.folder)
 
 
-def _hash(overrides: list[str], trials: int) -> str:
-    import hashlib
-
-    return hashlib.sha1(repr((overrides, trials)).encode()).hexdigest()[:8]
-
-
-def _run_with_progress(todo: list, swept: list[str], jobs: int, executor: str,
-                       folder: Path) -> None:
-    """Run the pending trials, appending each row as it arrives, under a progress bar."""
+def _run_with_progress(study: Study, todo: list, jobs: int, executor: str) -> None:
+    """Run the pending trials under a progress bar; Ctrl-C keeps every row saved so far."""
     from rich.progress import (BarColumn, MofNCompleteColumn, Progress, TextColumn,
                                TimeElapsedColumn, TimeRemainingColumn)
 
-    from cpgexp.executors import run_local, run_submitit
-    from cpgexp.studies import run_spec
-
-    if not todo:
-        return
-    specs = [spec.as_dict() for spec in todo]
-    rows = (run_local(run_spec, specs, jobs) if executor == "local"
-            else run_submitit(run_spec, specs, jobs, folder / "submitit"))
     successes = done = 0
     progress = Progress(TextColumn("[bold]trials"), BarColumn(), MofNCompleteColumn(),
                         TextColumn("success {task.fields[rate]}"), TimeElapsedColumn(),
                         TextColumn("ETA"), TimeRemainingColumn(), console=console)
-    with TrialTable(folder / "trials.csv", columns_for(swept)) as table, progress:
-        task = progress.add_task("trials", total=len(specs), rate="—")
+    with progress:
+        task = progress.add_task("trials", total=len(todo), rate="—")
         try:
-            for row in rows:
-                table.add(row)
+            for row in study.run(todo, jobs, executor):
                 done += 1
                 successes += bool(row.get("success"))
                 progress.update(task, advance=1, rate=f"{successes}/{done}")
         except KeyboardInterrupt:
             progress.stop()
             errors.print(f"interrupted: {done} new rows saved; continue with "
-                         f"`cpgexp {todo[0].study} --resume {folder}`")
+                         f"`cpgexp {study.command} --resume {study.folder}`")
             raise typer.Exit(130)
 
 
-def _summarise(folder: Path, swept: list[str]) -> None:
-    import pandas as pd
-
-    from cpgexp.report import draw_study
-    from cpgexp.studies import study_summary
-
-    trials = pd.read_csv(folder / "trials.csv")
-    if trials.empty:
+def print_summary(summary, figures: list[Path], swept: list[str], folder: Path) -> None:
+    """The summary table of a study as the terminal shows it."""
+    if summary.empty:
         console.print(f"results: {folder} (no trials finished)")
         return
-    summary = study_summary(trials, swept)
-    summary.to_csv(folder / "summary.csv", index=False)
-    figures = draw_study(folder)
-    table = Table(title=f"summary ({len(trials)} trials)", header_style="bold")
+    table = Table(title=f"summary ({int(summary['n'].sum())} trials)", header_style="bold")
     headers = {"feedback": "fb", "feedback_param": "γ|F_t", "scenario": "scenario", "n": "n",
                "success_rate": "success", "n_converged": "conv", "T_median": "T med [s]",
                "phase_deviation_median": "φs med", "cot_mean": "COT", "speed_mean": "m/s",
@@ -314,12 +231,9 @@ def compare_pm_pr(overrides: Optional[list[str]] = OverridesArg, trials: Optiona
 @app.command()
 def report(folder: Path = typer.Argument(..., help="a results folder of sweep/compare-pm-pr")) -> None:
     """Redraw summary.csv and every figure of a results folder from its CSVs alone."""
-    from omegaconf import OmegaConf
-
-    if not (folder / "trials.csv").is_file():
-        fail(f"{folder}: no trials.csv there (not a cpgexp results folder)")
-    meta = OmegaConf.load(folder / STUDY_DIR_FILE) if (folder / STUDY_DIR_FILE).is_file() else {}
-    _summarise(folder, list(meta.get("swept", [])))
+    with refusals():
+        summary, figures, swept = report_study(folder)
+    print_summary(summary, figures, swept, folder)
 
 
 @app.command()
@@ -338,7 +252,10 @@ def prc(overrides: Optional[list[str]] = OverridesArg,
     weights = so2_weights(cfg.cpg.mi, cfg.cpg.diagonal, cfg.cpg.base)
     curves = {f"F/mg = {load:g}": phase_response(weights, cfg.cpg.bias, gain, load)
               for load in (0.25, 0.5)}
-    out.parent.mkdir(parents=True, exist_ok=True)
+    try:
+        out.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        fail(f"--out {out}: cannot create its folder ({exc.strerror})")
     phase_response_figure(curves, f"PM phase response, γ = {gain:g}, MI = {cfg.cpg.mi:g}", out)
     console.print(f"figure: {out}")
 
@@ -349,13 +266,13 @@ def bench(overrides: Optional[list[str]] = OverridesArg, out: Optional[Path] = O
           memory_trials: int = typer.Option(200, "--memory-trials",
                                             help="consecutive trials for the RSS growth figure")) -> None:
     """Throughput, scaling and memory of the default trial; writes bench.csv (metric,value)."""
-    import csv
-
-    from cpgexp.bench import run_bench
+    from cpgexp.bench import run_bench, write_bench
 
     if trials < 1 or memory_trials < 1:
         fail(f"--trials {trials} / --memory-trials {memory_trials}: must be at least 1")
-    load_config(overrides)
+    cfg = load_config(overrides)
+    with refusals():
+        check_trial_robot(cfg.to_dict(), "bench")
     try:
         folder = new_run_dir("bench", out, "bench")
     except ResultsError as exc:
@@ -363,18 +280,14 @@ def bench(overrides: Optional[list[str]] = OverridesArg, out: Optional[Path] = O
     with console.status("bench") as status:
         figures = run_bench(list(overrides or []), trials, memory_trials,
                             on_stage=lambda name: status.update(f"bench: {name}"))
-    with (folder / "bench.csv").open("w", newline="") as f:
-        writer = csv.writer(f)
-        writer.writerow(["metric", "value"])
-        for metric, value in figures.items():
-            writer.writerow([metric, f"{value:.6g}"])
+    path = write_bench(folder, figures)
     table = Table(title="cpgexp bench", header_style="bold")
     table.add_column("metric")
     table.add_column("value", justify="right")
     for metric, value in figures.items():
         table.add_row(metric, f"{value:.4g}")
     console.print(table)
-    console.print(f"results: {folder / 'bench.csv'}")
+    console.print(f"results: {path}")
 
 
 LEARNERS = {  # learner -> (module, the robot it learns on)

@@ -61,7 +61,7 @@ BOX_METRICS = {"convergence_time_s": "convergence time T [s]",
 def comparison_figure(trials: pd.DataFrame, metric: str, label: str, path: Path) -> Path:
     """Fig. 7-9 style: one box per (scenario, mechanism), PM beside PR, over the trials the
     metric is defined on (studies.metric_rows)."""
-    from cpgexp.studies import metric_rows
+    from cpgexp.studies.summary import metric_rows
 
     ok = metric_rows(trials, metric)
     scenarios = [s for s in SCENARIO_ORDER if s in set(trials["scenario"])] + \

@@ -79,3 +79,132 @@ def test_a_saved_config_reruns_to_the_same_row(tmp_path):
     assert strip(read_rows(first)[0]) == strip(read_rows(again)[0])
     bad = runner.invoke(app, ["run", "--config", str(first / "config.yaml"), "seed=1"])
     assert bad.exit_code == 2 and "drop the overrides" in bad.output
+
+
+# ----------------------------------------------------------------------------- misuse
+# Each misuse: exit 2, one line naming the problem, no traceback, nothing written, and an
+# existing results folder byte-identical afterwards.
+SHORT = ["sim.duration_s=1", "sim.hold_updates=20"]
+
+
+def snapshot(folder):
+    return {p.relative_to(folder): p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()}
+
+
+def refused(result, *words):
+    assert result.exit_code == 2, result.output
+    assert "Traceback" not in result.output
+    lines = [line for line in result.output.splitlines() if line.strip()]
+    assert len(lines) == 1 and lines[0].startswith("error:"), result.output
+    for word in words:
+        assert word in result.output, result.output
+
+
+@pytest.fixture(scope="module")
+def study(tmp_path_factory):
+    """A finished two-trial sweep; tests copy it before touching it."""
+    folder = tmp_path_factory.mktemp("study") / "sweep"
+    result = runner.invoke(app, ["sweep", "--out", str(folder), "--trials", "1", "--jobs", "1",
+                                 "feedback=pm,pr", *SHORT])
+    assert result.exit_code == 0, result.output
+    return folder
+
+
+@pytest.fixture
+def copied(study, tmp_path):
+    import shutil
+
+    target = tmp_path / "copy"
+    shutil.copytree(study, target)
+    return target
+
+
+@pytest.mark.parametrize("args, words", [
+    (["run", "robot=looper"], ["robot='looper'", "train"]),
+    (["run", "robot=biped3", "learner=nnrl"], ["robot='biped3'", "quadruped"]),
+    (["sweep", "robot=looper", "seed=1,2"], ["robot='looper'", "quadruped"]),
+    (["compare-pm-pr", "robot=biped3"], ["robot='biped3'"]),
+    (["bench", "robot=looper"], ["robot='looper'"]),
+    (["train"], ["learner='none'", "cpg_actor_critic", "nnrl"]),
+    (["train", "robot=looper"], ["learner='none'"]),
+    (["train", "robot=quadruped", "learner=nnrl"], ["biped3"]),
+])
+def test_a_command_given_a_robot_it_cannot_run(tmp_path, args, words):
+    out = tmp_path / "out"
+    refused(runner.invoke(app, [args[0], "--out", str(out), *args[1:]]), *words)
+    assert not out.exists()
+
+
+@pytest.mark.parametrize("args, word", [
+    (["run", "feedback.gain=nan"], "feedback.gain=nan"),
+    (["run", "sim.duration_s=inf"], "sim.duration_s=inf"),
+    (["run", "robot.stride_m=-inf"], "robot.stride_m=-inf"),
+    (["run", "scenario=noise", "scenario.grf_noise_frac=NaN"], "scenario.grf_noise_frac=nan"),
+    (["run", "metrics.threshold=nan"], "metrics.threshold=nan"),
+    (["run", "seed=nan"], "seed=nan"),
+    (["sweep", "feedback.gain=0.1,nan"], "feedback.gain=nan"),
+    (["train", "robot=biped3", "learner=nnrl", "learner.actor_lr=inf"], "learner.actor_lr=inf"),
+])
+def test_non_finite_numbers_are_refused(tmp_path, args, word):
+    out = tmp_path / "out"
+    refused(runner.invoke(app, [args[0], "--out", str(out), *args[1:]]), word, "finite")
+    assert not out.exists()
+
+
+def test_impossible_out_is_refused(tmp_path):
+    a_file = tmp_path / "notes.txt"
+    a_file.write_text("mine")
+    for command in (["run", "--quick"], ["sweep", *SHORT], ["train", "--quick", "robot=biped3",
+                                                            "learner=nnrl"]):
+        for out in (a_file, a_file / "under", "/proc/cpgexp-test"):
+            refused(runner.invoke(app, [*command[:1], "--out", str(out), *command[1:]]), str(out))
+    assert a_file.read_text() == "mine" and sorted(tmp_path.iterdir()) == [a_file]
+
+
+def test_out_that_holds_results_is_left_untouched(copied):
+    before = snapshot(copied)
+    refused(runner.invoke(app, ["sweep", "--out", str(copied), *SHORT]), "already holds results")
+    assert snapshot(copied) == before
+
+
+def test_a_second_process_is_refused_while_the_first_writes(copied):
+    import subprocess
+    import sys
+
+    holder = subprocess.Popen(
+        [sys.executable, "-c", "import sys, time; from pathlib import Path\n"
+         "from cpgexp.results import FolderLock\n"
+         "lock = FolderLock(Path(sys.argv[1])); print('locked', flush=True); time.sleep(60)",
+         str(copied)], stdout=subprocess.PIPE, text=True)
+    try:
+        assert holder.stdout.readline().strip() == "locked"
+        before = snapshot(copied)
+        refused(runner.invoke(app, ["sweep", "--resume", str(copied)]), "being written by",
+                f"pid {holder.pid}")
+        refused(runner.invoke(app, ["report", str(copied)]), "being written by")
+        assert snapshot(copied) == before
+    finally:
+        holder.kill()
+        holder.wait()
+    assert runner.invoke(app, ["report", str(copied)]).exit_code == 0  # the lock died with it
+
+
+def test_a_corrupted_table_is_refused_on_resume_with_its_line(copied):
+    table = copied / "trials.csv"
+    lines = table.read_bytes().split(b"\n")
+    lines[1] = b"garbage,1,2"
+    table.write_bytes(b"\n".join(lines))
+    before = snapshot(copied)
+    refused(runner.invoke(app, ["sweep", "--resume", str(copied)]), "line 2", "corrupted")
+    assert snapshot(copied) == before
+
+
+def test_a_half_written_last_row_is_run_again_on_resume(copied):
+    table = copied / "trials.csv"
+    full = table.read_bytes()
+    table.write_bytes(full[: full.rstrip(b"\n").rfind(b"\n") + 1] + b"0123456789ab,3,quadru")
+    result = runner.invoke(app, ["sweep", "--resume", str(copied)])
+    assert result.exit_code == 0, result.output
+    assert "2 trials (1 already done)" in result.output
+    again = read_rows(copied)
+    assert len(again) == 2 and {r["feedback"] for r in again} == {"pm", "pr"}

@@ -9,7 +9,9 @@ from typer.testing import CliRunner
 from cpgexp.cli import app
 from cpgexp.config import ConfigError
 from cpgexp.executors import run_submitit
-from cpgexp.studies import build_specs, parse_grid, pm_vs_pr_tests, run_spec, summarise
+from cpgexp.studies.grid import build_specs, parse_grid
+from cpgexp.studies.study import run_spec
+from cpgexp.studies.summary import pm_vs_pr_tests, summary_table
 
 runner = CliRunner()
 SHORT = ["sim.duration_s=1", "sim.hold_updates=20"]
@@ -114,7 +116,7 @@ def test_summary_and_tests_on_a_synthetic_table():
         "cot": [0.8, 0.9, 1.0, 2.0, 1.2, 1.3, 1.4, 2.0], "speed_mps": [0.1] * 8,
         "target_distance_rad": [0.2, 0.3, 0.4, 1.0, 0.1, 0.2, 0.3, 2.0],
     })
-    summary = summarise(table, [])
+    summary = summary_table(table, [])
     pm = summary[summary["feedback"] == "pm"].iloc[0]
     assert pm["n"] == 4 and pm["success_rate"] == pytest.approx(0.75)
     assert pm["T_mean"] == pytest.approx(7.5) and pm["T_median"] == pytest.approx(7.5)  # converged

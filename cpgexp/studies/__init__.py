@@ -1,0 +1,1 @@
+"""Studies: grids of trials (grid), their folders and runs (study), their statistics (summary)."""

@@ -1,0 +1,99 @@
+"""Study grids: override sweeps x seeds as validated, picklable trial specs.
+
+A grid comes from Hydra's override grammar: `feedback.gain=0,0.12,0.36` or
+`feedback.threshold=range(0,1.5,0.1)` are sweeps; every combination of sweeps x N seeds
+is one trial, identified by its trial_key (the hash of its full config). `study=NAME`
+expands a preset of conf/study/.
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass, field
+
+from omegaconf import OmegaConf
+
+from cpgexp.config import ConfigError, compose, config_key
+from cpgexp.resources import conf_dir
+
+QUICK = ["sim.duration_s=5", "sim.hold_updates=60"]  # --quick: short trials for smoke runs
+
+
+@dataclass
+class TrialSpec:
+    """Everything a worker needs to run one trial: picklable, simulator-free."""
+
+    config: dict
+    study: str
+    swept: dict[str, str] = field(default_factory=dict)
+    commit: str = ""
+
+    def as_dict(self) -> dict:
+        return {"config": self.config, "study": self.study, "swept": self.swept,
+                "commit": self.commit}
+
+
+def parse_grid(overrides: list[str]) -> tuple[list[str], list[str], list[list[str]]]:
+    """Split overrides into fixed ones and sweeps: (fixed, swept_keys, values per key)."""
+    from hydra.core.override_parser.overrides_parser import OverridesParser
+    from hydra.errors import HydraException
+
+    parser = OverridesParser.create()
+    fixed, keys, values = [], [], []
+    for text in overrides:
+        try:
+            override = parser.parse_override(text)
+        except HydraException as exc:
+            raise ConfigError(f"malformed override {text!r}: {' '.join(str(exc).split())}") from None
+        if override.is_sweep_override():
+            if override.is_discrete_sweep() is False and not override.is_range_sweep():
+                raise ConfigError(f"{text!r}: only comma lists and range() sweeps are supported")
+            try:
+                options = list(override.sweep_string_iterator())
+            except HydraException as exc:
+                raise ConfigError(f"{text!r}: {exc}") from None
+            if not options:
+                raise ConfigError(f"{text!r}: the sweep is empty (check range(start,stop,step))")
+            if override.is_range_sweep():  # float steps: 0.24000000000000002 -> 0.24
+                options = [o if "." not in o else repr(round(float(o), 10)) for o in options]
+            keys.append(override.get_key_element())
+            values.append(options)
+        else:
+            fixed.append(text)
+    return fixed, keys, values
+
+
+def build_specs(overrides: list[str], trials: int, study: str, commit: str = "") -> tuple[list[TrialSpec], list[str]]:
+    """Every (grid point, seed) of a study as a validated TrialSpec, plus the swept keys."""
+    if trials < 1:
+        raise ConfigError(f"--trials {trials}: must be at least 1")
+    fixed, keys, values = parse_grid(overrides)
+    specs: list[TrialSpec] = []
+    for point in itertools.product(*values):  # no sweeps: one empty point
+        swept = dict(zip(keys, point))
+        base = compose(fixed + [f"{k}={v}" for k, v in swept.items()]).to_dict()
+        for i in range(trials):  # seeds base.seed, base.seed+1, ...: only the seed differs
+            specs.append(TrialSpec({**base, "seed": base["seed"] + i}, study, swept, commit))
+    return specs, keys
+
+
+def trial_key(spec: TrialSpec) -> str:
+    return config_key(spec.config)
+
+
+def presets() -> list[str]:
+    """The names `study=NAME` accepts."""
+    return sorted(p.stem for p in (conf_dir() / "study").glob("*.yaml"))
+
+
+def expand_preset(overrides: list[str]) -> tuple[list[str], int | None]:
+    """Expand a `study=NAME` pseudo-override into the preset's overrides and trial count."""
+    chosen = [o for o in overrides if o.startswith("study=")]
+    rest = [o for o in overrides if not o.startswith("study=")]
+    if not chosen:
+        return rest, None
+    name = chosen[-1].split("=", 1)[1]
+    if name not in presets():
+        raise ConfigError(f"study={name!r} is unknown; valid: {', '.join(presets())}")
+    preset = OmegaConf.load(conf_dir() / "study" / f"{name}.yaml")
+    return list(preset.overrides) + rest, int(preset.trials)

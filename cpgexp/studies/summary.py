@@ -1,0 +1,90 @@
+"""Summary statistics of a study's trials: per grid point, and PM against PR per scenario."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+
+
+def _stats(values: pd.Series, prefix: str) -> dict:
+    v = pd.to_numeric(values, errors="coerce").dropna()
+    v = v[np.isfinite(v)]
+    return {f"{prefix}_mean": v.mean() if len(v) else math.nan,
+            f"{prefix}_std": v.std(ddof=1) if len(v) > 1 else math.nan,
+            f"{prefix}_median": v.median() if len(v) else math.nan}
+
+
+GROUP_COLUMNS = ["feedback", "feedback_param", "scenario"]
+
+
+def _truthy(values: pd.Series) -> pd.Series:
+    return values.astype(str).str.lower() == "true"
+
+
+def metric_rows(trials: pd.DataFrame, metric: str) -> pd.DataFrame:
+    """The trials a metric is defined on: T and φ^s on converged trials (eq. 15-16 need the
+    crossing), COT and speed on every trial that ran to the end upright (status ok)."""
+    if metric in ("convergence_time_s", "phase_deviation"):
+        return trials[_truthy(trials["converged"]) & (trials["status"] == "ok")]
+    return trials[trials["status"] == "ok"]
+
+
+def _per_group(trials: pd.DataFrame, swept: list[str]) -> pd.DataFrame:
+    """Per grid point: n, success rate, and mean/std/median of T, φ^s, COT and speed, each
+    over the trials it is defined on (metric_rows)."""
+    groups = GROUP_COLUMNS + [k for k in swept if k not in GROUP_COLUMNS]
+    rows = []
+    for key, group in trials.groupby(groups, dropna=False, sort=True):
+        success = _truthy(group["success"])
+        row = dict(zip(groups, key if isinstance(key, tuple) else (key,)))
+        row.update({"n": len(group), "n_success": int(success.sum()),
+                    "success_rate": float(success.mean()),
+                    "n_converged": int(_truthy(group["converged"]).sum()),
+                    "n_fell": int((group["status"] == "fell").sum()),
+                    "n_error": int(group["status"].isin(["error", "diverged"]).sum())})
+        for metric, prefix in (("convergence_time_s", "T"), ("phase_deviation", "phase_deviation"),
+                               ("cot", "cot"), ("speed_mps", "speed")):
+            row.update(_stats(metric_rows(group, metric)[metric], prefix))
+        # how far every finished trial ended from the target gait: informative when none succeed
+        row.update(_stats(group["target_distance_rad"], "target_distance"))
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+TESTED_METRICS = ("convergence_time_s", "phase_deviation", "cot")
+
+
+def pm_vs_pr_tests(trials: pd.DataFrame) -> pd.DataFrame:
+    """Per scenario, a two-sided Mann-Whitney U test of PM against PR for T, φ^s and COT,
+    each over the trials it is defined on (metric_rows); n of each side and p are reported
+    (NaN below 2 per side)."""
+    from scipy.stats import mannwhitneyu
+
+    rows = []
+    for scenario, group in trials.groupby("scenario", sort=False):
+        row: dict = {"scenario": scenario}
+        for metric in TESTED_METRICS:
+            defined = metric_rows(group, metric)
+            pm = pd.to_numeric(defined.loc[defined["feedback"] == "pm", metric], errors="coerce").dropna()
+            pr = pd.to_numeric(defined.loc[defined["feedback"] == "pr", metric], errors="coerce").dropna()
+            enough = len(pm) >= 2 and len(pr) >= 2
+            result = mannwhitneyu(pm, pr, alternative="two-sided") if enough else None
+            row.update({f"{metric}_n_pm": len(pm), f"{metric}_n_pr": len(pr),
+                        f"{metric}_u": result.statistic if result else math.nan,
+                        f"{metric}_p": result.pvalue if result else math.nan})
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def summary_table(trials: pd.DataFrame, swept: list[str]) -> pd.DataFrame:
+    """summary.csv: per-group statistics, with the scenario's PM-vs-PR tests beside each
+    group when the study has both mechanisms."""
+    summary = _per_group(trials, swept)
+    if {"pm", "pr"} <= set(trials["feedback"]):
+        tests = pm_vs_pr_tests(trials)
+        if not tests.empty:
+            summary = summary.merge(tests.add_prefix("mw_").rename(columns={"mw_scenario": "scenario"}),
+                                    on="scenario", how="left")
+    return summary
