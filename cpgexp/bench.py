@@ -1,4 +1,4 @@
-"""Throughput, scaling and memory figures (DESIGN.md §7), measured in one process run.
+"""Throughput, scaling and memory figures (README "Performance"), measured in one process run.
 
 raw: physics steps per second of the default quadruped standing with its motors holding a
 pose and nothing else (the engine's limit). trial: a full default trial, as simulated
@@ -50,7 +50,7 @@ def _specs(cfg: ExperimentConfig, count: int) -> list[dict]:
     return [TrialSpec({**base, "seed": seed}, "bench").as_dict() for seed in range(count)]
 
 
-def _peak_rss_mb(_: object = None) -> float:
+def _peak_rss_mb() -> float:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
 
 
@@ -71,16 +71,13 @@ def _memory_run(spec_and_count: tuple[dict, int]) -> tuple[float, float, float]:
     return warm, _rss_mb(), _peak_rss_mb()
 
 
-def _trials_per_min(specs: list[dict], jobs: int) -> tuple[float, float]:
-    """Trials per minute and the largest worker peak RSS of one batch on `jobs` workers."""
+def _trials_per_min(specs: list[dict], jobs: int) -> float:
+    """Trials per minute of one batch on `jobs` workers."""
     began = time.perf_counter()
     rows = list(run_local(run_spec, specs, jobs))
     elapsed = time.perf_counter() - began
     assert len(rows) == len(specs)
-    context = multiprocessing.get_context("fork")
-    with cf.ProcessPoolExecutor(max_workers=1, mp_context=context) as pool:
-        baseline = pool.submit(_peak_rss_mb).result()
-    return 60.0 * len(specs) / elapsed, baseline
+    return 60.0 * len(specs) / elapsed
 
 
 def run_bench(overrides: list[str], trials: int = 6, memory_trials: int = 200,
@@ -106,9 +103,9 @@ def run_bench(overrides: list[str], trials: int = 6, memory_trials: int = 200,
     figures["trial_status_ok"] = float(row["status"] in ("ok", "fell"))
 
     stage(f"{trials} trials on 1 worker")
-    figures["trials_per_min_1_worker"], _ = _trials_per_min(_specs(cfg, trials), 1)
+    figures["trials_per_min_1_worker"] = _trials_per_min(_specs(cfg, trials), 1)
     stage(f"{2 * trials} trials on 2 workers")
-    figures["trials_per_min_2_workers"], _ = _trials_per_min(_specs(cfg, 2 * trials), 2)
+    figures["trials_per_min_2_workers"] = _trials_per_min(_specs(cfg, 2 * trials), 2)
     figures["speedup_2_workers"] = figures["trials_per_min_2_workers"] / figures["trials_per_min_1_worker"]
 
     stage(f"memory over {memory_trials} consecutive short trials in one worker")

@@ -1,6 +1,6 @@
 """Metrics of the PM/PR paper (eq. 11-17) as pure functions on arrays.
 
-Conventions (DESIGN.md §5): legs are ordered RF, RH, LF, LH; φ_1l is the angle between
+Conventions: legs are ordered RF, RH, LF, LH; φ_1l is the angle between
 leg 1's CPG state and leg l's, in [0, π]; a trot is (φ12, φ13, φ14) = (π, π, 0).
 """
 
@@ -92,11 +92,6 @@ def nearest_gait(mean_phi: np.ndarray, tolerance: float = 0.6) -> tuple[str, flo
                  for name, ref in GAITS.items()}
     name = min(distances, key=distances.get)
     return (name if distances[name] <= tolerance else "none"), distances[name]
-
-
-def stance(grf: np.ndarray, threshold_n: float) -> np.ndarray:
-    """Boolean stance per sample and leg: GRF above a small force threshold."""
-    return np.asarray(grf) > threshold_n
 
 
 @dataclass(frozen=True)

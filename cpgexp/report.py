@@ -12,13 +12,15 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 from omegaconf import OmegaConf  # noqa: E402
 
+from cpgexp.schema import LEGS, MetricsConfig  # noqa: E402
+
 
 def _numeric(values: pd.Series) -> bool:
     return pd.to_numeric(values, errors="coerce").notna().all()
 
 
-def sweep_figure(summary: pd.DataFrame, key: str, path: Path, hue: list[str] | None = None,
-                 tolerance: float = 0.6) -> Path:
+def sweep_figure(summary: pd.DataFrame, key: str, path: Path, tolerance: float,
+                 hue: list[str] | None = None) -> Path:
     """Fig. 4/5 style against a swept value: T (mean ± std over successful trials) and success
     rate above; the distance of the final phase differences to the target gait below, so a
     sweep where nothing succeeds still shows how close it came. One line per `hue` group."""
@@ -87,9 +89,10 @@ def comparison_figure(trials: pd.DataFrame, metric: str, label: str, path: Path)
     return path
 
 
-def grf_figure(trials: pd.DataFrame, mechanism: str, path: Path) -> Path:
-    """Fig. 10-11 style: per scenario, the distribution over trials of each leg's mean GRF."""
-    legs = ["RF", "RH", "LF", "LH"]
+def grf_figure(trials: pd.DataFrame, mechanism: str, path: Path, last_s: float) -> Path:
+    """Fig. 10-11 style: per scenario, the distribution over trials of each leg's mean GRF
+    over the last `last_s` seconds."""
+    legs = list(LEGS)
     rows = trials[(trials["feedback"] == mechanism) & (trials["status"] == "ok")]
     scenarios = [s for s in SCENARIO_ORDER if s in set(rows["scenario"])]
     fig, axes = plt.subplots(1, max(1, len(scenarios)), figsize=(2.6 * max(1, len(scenarios)), 3),
@@ -99,7 +102,7 @@ def grf_figure(trials: pd.DataFrame, mechanism: str, path: Path) -> Path:
                               errors="coerce").dropna() for leg in legs]
         ax.boxplot(data, tick_labels=legs)
         ax.set_title(scenario)
-    axes[0][0].set_ylabel("mean GRF, last 5 s [N]")
+    axes[0][0].set_ylabel(f"mean GRF, last {last_s:g} s [N]")
     fig.suptitle(f"GRF distribution per leg under {mechanism.upper()}")
     fig.tight_layout()
     fig.savefig(path, dpi=120)
@@ -107,9 +110,17 @@ def grf_figure(trials: pd.DataFrame, mechanism: str, path: Path) -> Path:
     return path
 
 
+def folder_metrics(folder: Path) -> MetricsConfig:
+    """The metric settings a results folder was measured with (its config.yaml)."""
+    saved = folder / "config.yaml"
+    values = OmegaConf.load(saved).get("metrics", {}) if saved.is_file() else {}
+    return OmegaConf.to_object(OmegaConf.merge(OmegaConf.structured(MetricsConfig), values))
+
+
 def draw_study(folder: Path) -> list[Path]:
-    """Every figure a study folder's CSVs support."""
+    """Every figure a study folder's CSVs support, with its own metric thresholds."""
     folder = Path(folder)
+    metrics = folder_metrics(folder)
     figures = folder / "figures"
     figures.mkdir(exist_ok=True)
     summary = pd.read_csv(folder / "summary.csv")
@@ -121,28 +132,32 @@ def draw_study(folder: Path) -> list[Path]:
         if key in summary and _numeric(summary[key]) and summary[key].nunique() > 1:
             others = [k for k in swept if k != key]
             name = key.replace(".", "_")
-            drawn.append(sweep_figure(summary, key, figures / f"sweep_{name}.png", others or None))
+            drawn.append(sweep_figure(summary, key, figures / f"sweep_{name}.png",
+                                      metrics.success_tolerance_rad, others or None))
     if {"pm", "pr"} <= set(trials["feedback"]) and trials["scenario"].nunique() > 1:
         for metric, label in BOX_METRICS.items():
             drawn.append(comparison_figure(trials, metric, label, figures / f"box_{metric}.png"))
         for mechanism in ("pm", "pr"):
-            drawn.append(grf_figure(trials, mechanism, figures / f"grf_{mechanism}.png"))
+            drawn.append(grf_figure(trials, mechanism, figures / f"grf_{mechanism}.png",
+                                    metrics.last_s))
     return drawn
 
 
 def trace_figure(trace_path: Path, path: Path, stance_fraction: float = 0.1) -> Path:
     """Gait diagram (stance per leg from GRF) above the phase differences φ12, φ13, φ14 and
-    φ^std, for one traced trial (paper Fig. 3C-D style). Stance: GRF above `stance_fraction`
-    of the trial's 95th-percentile GRF, so the diagram needs no robot constants."""
+    φ^std, for one traced trial (paper Fig. 3C-D style), with the convergence threshold of the
+    run's config.yaml beside the trace. Stance: GRF above `stance_fraction` of the trial's
+    95th-percentile GRF, so the diagram needs no robot constants."""
     from cpgexp.metrics import phase_differences, phase_std_sum
 
+    metrics = folder_metrics(Path(trace_path).parent)
     data = np.load(trace_path)
     rate, release = float(data["rate_hz"]), int(data["release"])
     grf = data["grf"][release:]
     outputs = data["cpg_outputs"][release:]
     t = np.arange(len(grf)) / rate
     phi = phase_differences(outputs)
-    phi_std = phase_std_sum(phi)
+    phi_std = phase_std_sum(phi, metrics.window, metrics.printed_std)
     legs = [str(leg) for leg in data["legs"]]
     threshold = stance_fraction * np.percentile(grf, 95)
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(8, 5), sharex=True,
@@ -157,7 +172,7 @@ def trace_figure(trace_path: Path, path: Path, stance_fraction: float = 0.1) -> 
     for j, name in enumerate(("φ12", "φ13", "φ14")):
         bottom.plot(t, phi[:, j], label=name, linewidth=1)
     bottom.plot(t, phi_std, color="grey", linewidth=0.8, label="φ^std")
-    bottom.axhline(0.7, color="red", linestyle=":", linewidth=0.8)
+    bottom.axhline(metrics.threshold, color="red", linestyle=":", linewidth=0.8)
     bottom.set_yticks([0, np.pi / 2, np.pi], ["0", "π/2", "π"])
     bottom.set_xlabel("time after release [s]")
     bottom.set_ylabel("phase difference [rad]")

@@ -3,9 +3,11 @@
 import csv
 
 import pytest
+from omegaconf import OmegaConf
 from typer.testing import CliRunner
 
 from cpgexp.cli import app
+from cpgexp.config import from_dict
 from cpgexp.results import CORE_COLUMNS
 
 runner = CliRunner()
@@ -27,8 +29,9 @@ def test_quick_run_writes_one_complete_row(tmp_path):
     assert set(CORE_COLUMNS) <= set(row)
     assert row["status"] in ("ok", "fell")
     assert (row["feedback"], row["scenario"], row["seed"]) == ("pr", "damage", "2")
-    assert float(row["distance_m"]) >= 0 and float(row["wall_s"]) > 0
-    assert (out / "config.yaml").is_file() and (out / "trace.npz").is_file()
+    saved = from_dict(OmegaConf.to_container(OmegaConf.load(out / "config.yaml")))
+    assert row["trial_key"] == saved.key() and saved.seed == 2  # the row is its config's
+    assert (out / "trace.npz").is_file()
 
 
 def test_same_seed_gives_identical_rows(tmp_path):

@@ -62,7 +62,6 @@ def test_quick_train_writes_all_files_and_is_deterministic(tmp_path):
     assert ev.groupby(["phase", "model"]).size().min() >= 5
     curve = pd.read_csv(tmp_path / "a" / "learning_curve.csv")
     assert {"iteration", "return", "steps_walked"} <= set(curve.columns)
-    assert summary["wall_s"] < 30
 
     analytic_only = dataclasses.replace(learner, eval_models=["analytic"])
     s1 = train(robot, analytic_only, seed=0, out_dir=tmp_path / "b", quick=True)

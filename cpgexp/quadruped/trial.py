@@ -94,7 +94,7 @@ def simulate(cfg: ExperimentConfig, gui: bool = False) -> tuple[Trace, dict]:
 
 
 def evaluate(cfg: ExperimentConfig, trace: Trace, facts: dict) -> dict:
-    """The metric columns of one trial (DESIGN.md §5-6) from its trace."""
+    """The metric columns of one trial (README "Results") from its trace."""
     m = cfg.metrics
     after = slice(trace.release, None)
     outputs = trace.cpg_outputs[after]

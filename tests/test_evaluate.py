@@ -1,0 +1,81 @@
+"""evaluate(): the metric columns of one trial, from a synthetic trace whose answers are known."""
+
+import numpy as np
+import pytest
+
+from cpgexp.config import compose
+from cpgexp.quadruped.trial import Trace, evaluate
+from cpgexp.world import GRAVITY
+
+RATE, HOLD, SECONDS, SWITCH_S = 60.0, 60, 30.0, 8.0
+SPEED, HEIGHT, MASS = 0.05, 0.15, 2.5
+FACTS = {"robot_mass": MASS, "total_mass": MASS, "standing_height": HEIGHT}
+TROT = np.array([0.0, np.pi, np.pi, 0.0])  # RF, RH, LF, LH: diagonals in phase
+
+
+def synthetic_trace() -> Trace:
+    """Uncoordinated CPGs (phases drifting apart) until SWITCH_S after release, then a locked
+    trot; the body walks straight ahead at SPEED, every joint at 0.5 N·m and ±1 rad/s."""
+    n = HOLD + int(SECONDS * RATE)
+    t = (np.arange(n) - HOLD) / RATE
+    drift = np.outer(np.clip(t, 0, None), [0.0, 2.0, 4.0, 6.0])
+    offsets = np.where((t < SWITCH_S)[:, None], drift, TROT)
+    psi = 2 * np.pi * 1.2 * t[:, None] + offsets
+    outputs = 0.88 * np.stack((np.sin(psi), np.cos(psi)), axis=1)  # (n, 2, 4)
+    position = np.zeros((n, 3))
+    position[:, 0] = SPEED * np.clip(t, 0, None)
+    position[:, 2] = HEIGHT
+    return Trace(RATE, HOLD, outputs, np.tile([5.0, 6.0, 7.0, 8.0], (n, 1)),
+                 np.full((n, 12), 0.5), np.tile([1.0, -1.0], (n, 6)), position, np.zeros((n, 3)))
+
+
+@pytest.fixture
+def cfg():
+    return compose()
+
+
+def test_a_trot_that_forms_after_the_switch_succeeds(cfg):
+    row = evaluate(cfg, synthetic_trace(), FACTS)
+    assert row["status"] == "ok" and row["converged"] and row["success"]
+    assert SWITCH_S <= row["convergence_time_s"] <= SWITCH_S + 2.5
+    assert row["gait"] == "trot" and row["target_distance_rad"] < 0.05
+    assert (row["phi12"], row["phi13"], row["phi14"]) == pytest.approx((np.pi, np.pi, 0.0), abs=0.05)
+    assert row["forward_m"] == pytest.approx(SPEED * (SECONDS - 1 / RATE))
+    assert row["speed_mps"] == pytest.approx(SPEED, rel=0.01)
+    assert row["cot"] == pytest.approx(12 * 0.5 / (MASS * GRAVITY * SPEED), rel=0.01)  # P/(mgv)
+    assert row["phase_deviation"] > 0
+    assert [row[f"grf_{leg}"] for leg in ("RF", "RH", "LF", "LH")] == [5.0, 6.0, 7.0, 8.0]
+
+
+def test_uncoordinated_legs_do_not_converge(cfg):
+    trace = synthetic_trace()
+    n = len(trace.cpg_outputs)
+    t = (np.arange(n) - HOLD) / RATE
+    psi = 2 * np.pi * 1.2 * t[:, None] + np.outer(t, [0.0, 2.0, 4.0, 6.0])
+    trace.cpg_outputs = 0.88 * np.stack((np.sin(psi), np.cos(psi)), axis=1)
+    row = evaluate(cfg, trace, FACTS)
+    assert not row["converged"] and not row["success"] and row["status"] == "ok"
+
+
+def test_backward_walking_is_no_success(cfg):
+    trace = synthetic_trace()
+    trace.base_position[:, 0] *= -1
+    row = evaluate(cfg, trace, FACTS)
+    assert row["converged"] and row["forward_m"] < 0 and not row["success"]
+
+
+@pytest.mark.parametrize("change", ["sink", "tip"])
+def test_a_fall_is_a_fell_row(cfg, change):
+    trace = synthetic_trace()
+    if change == "sink":  # body below half its standing height at the end
+        trace.base_position[-10:, 2] = 0.4 * HEIGHT
+    else:  # rolled 70° onto its side
+        trace.base_rpy[-10:, 0] = np.radians(70)
+    row = evaluate(cfg, trace, FACTS)
+    assert row["status"] == "fell" and not row["success"]
+
+
+def test_a_non_finite_state_is_a_diverged_row(cfg):
+    trace = synthetic_trace()
+    trace.cpg_outputs[HOLD + 100, 0, 2] = np.nan
+    assert evaluate(cfg, trace, FACTS)["status"] == "diverged"
