@@ -20,7 +20,7 @@ from typing import Any
 from omegaconf import DictConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
-from cpgexp.metrics import GAITS
+from cpgexp.metrics import CONVERGENCE_METHODS, GAITS, PROFILES
 from cpgexp.resources import conf_dir
 from cpgexp.schema import SCHEMAS, ConfigError, MetricsConfig
 
@@ -127,9 +127,11 @@ def from_dict(data: dict[str, Any]) -> ExperimentConfig:
         raise ConfigError(f"metrics: {_first_line(exc)}") from None
     except ValueError as exc:
         raise ConfigError(" ".join(str(exc).split()).replace("MetricsConfig.", "metrics.")) from None
-    if metrics.target_gait not in GAITS:
-        raise ConfigError(f"metrics.target_gait={metrics.target_gait!r} is unknown; "
-                          f"valid: {', '.join(GAITS)}")
+    for key, valid in (("profile", PROFILES), ("convergence", CONVERGENCE_METHODS),
+                       ("target_gait", tuple(GAITS))):
+        if getattr(metrics, key) not in valid:
+            raise ConfigError(f"metrics.{key}={getattr(metrics, key)!r} is unknown; "
+                              f"valid: {', '.join(valid)}")
     seed = data.get("seed", 0)
     if not isinstance(seed, int) or isinstance(seed, bool):
         raise ConfigError(f"seed={seed!r} is not an integer")

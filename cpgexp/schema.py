@@ -80,6 +80,7 @@ class QuadrupedConfig:
     foot_stiffness_n_m: float = 10000.0
     foot_damping_n_s_m: float = 150.0
     grf_filter: float = 0.6           # GRF low-pass weight of the new sample, as the authors'
+    grf_sensing: str = "normal"       # normal: contact normal force; magnitude: |force vector|
     release_height_m: float = 0.01    # clearance of the lowest foot when dropped
 
     def __post_init__(self) -> None:
@@ -96,6 +97,9 @@ class QuadrupedConfig:
         check_range(self, "foot_stiffness_n_m", 0.0, 1e7)
         check_range(self, "foot_damping_n_s_m", 0.0, 1e5)
         check_range(self, "grf_filter", 0.0, 1.0, low_open=True)
+        if self.grf_sensing not in ("normal", "magnitude"):
+            raise ConfigError(f"robot.grf_sensing={self.grf_sensing!r} is unknown; "
+                              "valid: normal, magnitude")
         if (self.foot_stiffness_n_m > 0) != (self.foot_damping_n_s_m > 0):
             raise ConfigError("robot.foot_stiffness_n_m and robot.foot_damping_n_s_m go together: "
                               "set both > 0 (a compliant foot pad) or both 0 (rigid contact)")
@@ -199,17 +203,30 @@ class SimConfig:
 
 @dataclass
 class MetricsConfig:
-    window: int = 50                  # N of eq. 12-13, updates
-    threshold: float = 0.7            # φ_t^std of eq. 15
-    printed_std: bool = False         # true: eq. 13 as printed, (1/N)·sqrt(Σ...)
-    target_gait: str = "trot"         # a key of cpgexp.metrics.GAITS
-    success_tolerance_rad: float = 0.6
-    last_s: float = 5.0               # the phase differences are averaged over the last seconds
+    """How T, φ^std, φ^s, success and the load-phase gait are measured (docs/metrics.md).
+    profile, convergence and target_gait are checked against cpgexp.metrics by config."""
 
-    def __post_init__(self) -> None:  # target_gait: checked against metrics.GAITS by config
+    profile: str = "authors"  # authors | raw | printed
+    convergence: str = "std"  # std: φ^std crossing (eq. 15); distance: authors' method 2
+    window: int = 51  # samples of the trailing φ^std window (the authors' idx-50..idx)
+    threshold: float = 0.7  # φ_t^std of eq. 15
+    distance_threshold_rad: float = 1.4  # method 2's distance to the target gait
+    target_gait: str = "trot"  # trot | pace | bound | pronk
+    success_time_s: float = 20.0  # success needs T below this (the authors' rule)
+    success_tolerance_rad: float = 1.4  # and the last-seconds mean φ this close to the target
+    last_s: float = 5.0  # the phase differences are averaged over the last seconds
+    load_last_s: float = 20.0  # the load phases use the last seconds
+    load_tolerance_cycles: float = 0.1  # gait_load: per-leg distance to a reference gait
+
+    def __post_init__(self) -> None:
         check_range(self, "window", 2, 100000)
         check_range(self, "threshold", 0.0, 10.0, low_open=True)
+        check_range(self, "distance_threshold_rad", 0.0, 6.0, low_open=True)
+        check_range(self, "success_time_s", 0.0, 3600.0, low_open=True)
+        check_range(self, "success_tolerance_rad", 0.0, 6.0, low_open=True)
         check_range(self, "last_s", 0.0, 3600.0, low_open=True)
+        check_range(self, "load_last_s", 0.0, 3600.0, low_open=True)
+        check_range(self, "load_tolerance_cycles", 0.0, 0.5, low_open=True)
 
 
 # --------------------------------------------------------------------------- robot: looper, biped3

@@ -25,8 +25,10 @@ def synthetic_trace() -> Trace:
     position = np.zeros((n, 3))
     position[:, 0] = SPEED * np.clip(t, 0, None)
     position[:, 2] = HEIGHT
-    return Trace(RATE, HOLD, outputs, np.tile([5.0, 6.0, 7.0, 8.0], (n, 1)),
-                 np.full((n, 12), 0.5), np.tile([1.0, -1.0], (n, 6)), position, np.zeros((n, 3)))
+    force = np.tile([5.0, 6.0, 7.0, 8.0], (n, 1))  # every foot loaded: touch-down at release
+    return Trace(rate_hz=RATE, release=HOLD, cpg_outputs=outputs, grf=force, contact_force=force,
+                 joint_torque=np.full((n, 12), 0.5), joint_velocity=np.tile([1.0, -1.0], (n, 6)),
+                 base_position=position, base_rpy=np.zeros((n, 3)))
 
 
 @pytest.fixture

@@ -15,6 +15,8 @@ every joint.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from cpgexp.engines import silenced_stdio
@@ -54,6 +56,7 @@ class QuadrupedWorld:
         self.robot_cfg, self.scenario, self.sim = robot, scenario, sim
         self.session = PyBulletSession(gui)
         c = self.client = self.session.client
+        self._force_magnitude = robot.grf_sensing == "magnitude"
         c.setAdditionalSearchPath(pybullet_data.getDataPath())
         c.setGravity(0, 0, -GRAVITY)
         c.setPhysicsEngineParameter(fixedTimeStep=1.0 / (sim.control_hz * sim.physics_substeps),
@@ -162,13 +165,18 @@ class QuadrupedWorld:
             targetPositions=targets.ravel().tolist(), forces=forces.ravel().tolist(),
             positionGains=self._gains[0], velocityGains=self._gains[1],
         )
-        contacts: list[tuple[int, float]] = []  # (link, normal force) of the sampled substeps
+        contacts: list[tuple[int, float]] = []  # (link, force) of the sampled substeps
         substeps = self.sim.physics_substeps
         sample_every = 1 if self.sim.grf_every_substep else substeps
         for substep in range(1, substeps + 1):
             self._step_simulation()
             if substep % sample_every == 0:
-                contacts.extend((p[3], p[9]) for p in self._contact_points(self.body, self.plane))
+                points = self._contact_points(self.body, self.plane)
+                if self._force_magnitude:  # normal and both friction components
+                    contacts.extend((p[3], math.sqrt(p[9] ** 2 + p[10] ** 2 + p[12] ** 2))
+                                    for p in points)
+                else:
+                    contacts.extend((p[3], p[9]) for p in points)
         grf = self._foot_forces(contacts) / (substeps // sample_every)
         states = self._joint_states(self.body, self.joint_list)
         position, orientation = self._base_pose(self.body)
@@ -181,7 +189,7 @@ class QuadrupedWorld:
         )
 
     def _foot_forces(self, contacts: list[tuple[int, float]]) -> np.ndarray:
-        """Summed normal force per leg of (link, force) pairs; contacts off the feet ignored."""
+        """Summed force per leg of (link, force) pairs; contacts off the feet ignored."""
         if not contacts:
             return np.zeros(len(LEGS))
         contact = np.array(contacts)
