@@ -43,7 +43,7 @@ import numpy as np
 
 from cpgexp.cpg.two_neuron import TwoNeuronOscillators, actuator_commands, phases
 from cpgexp.looper.world import LooperWorld
-from cpgexp.schema import PAPER_INITIAL_THETA, CpgActorCriticConfig, LooperConfig
+from cpgexp.schema import CpgActorCriticConfig, LooperConfig
 PAPER_LEARNED_THETA = (0.0007, -0.0064, -0.0027, -0.0011, -0.0102, 0.0017)
 OSCILLATOR_PERIOD_S = 2.475  # measured limit cycle of eq. 1 (see cpg/two_neuron.py)
 EVALUATION_STREAM = 10_000  # seed-sequence key that keeps evaluation episodes apart from training
