@@ -1,4 +1,5 @@
 # cpgexp: one experiment = one choice per group + overrides (`cpgexp show-config` prints it).
+# Every field and its default is in cpgexp/schema.py; the group files hold what differs.
 defaults:
   - robot: quadruped
   - cpg: so2
@@ -6,9 +7,7 @@ defaults:
   - scenario: normal
   - sim: pybullet
   - learner: none
+  - /schema/metrics@metrics
   - _self_
 
 seed: 0
-metrics:                  # defaults in cpgexp/config.py MetricsConfig (docs/metrics.md)
-  profile: authors        # authors | raw | printed
-  convergence: std        # std (eq. 15, the authors' method 1) | distance (their method 2)

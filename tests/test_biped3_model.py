@@ -7,9 +7,10 @@ import numpy as np
 import pytest
 
 from cpgexp.biped3 import analytic as am
-from cpgexp.biped3.world import Biped3Config, PyBulletBiped3, make_biped3
+from cpgexp.biped3.world import PyBulletBiped3, biped_params, make_biped3
+from cpgexp.schema import Biped3Config
 
-P = Biped3Config().params
+P = biped_params(Biped3Config())
 
 
 def _run(cfg: Biped3Config, x0: np.ndarray, u: np.ndarray, periods: int) -> np.ndarray:
@@ -114,6 +115,6 @@ def test_missing_urdf_names_path():
 
 def test_seeded_reset_is_reproducible():
     robot = make_biped3(Biped3Config())
-    a, b, c = robot.reset(3), robot.reset(3), robot.reset(4)
+    a, b, c = robot.reset(3).state, robot.reset(3).state, robot.reset(4).state
     assert np.array_equal(a, b) and not np.array_equal(a, c)
     assert a[1] == -a[0] and math.isfinite(a.sum())
