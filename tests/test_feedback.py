@@ -71,3 +71,13 @@ def test_pm_stall_load_falls_as_one_over_gain():
     pm = PhaseModulation(0.36, 1.0)
     trace = [osc.step(pm(np.array([0.9 * paper_gain]), osc))[0, 0] for _ in range(3000)]
     assert np.ptp(trace[1500:]) > 0.5
+
+
+def test_a_steady_load_shifts_the_pm_orbit_off_centre():
+    from cpgexp.feedback.phase_modulation import loaded_orbit_offset
+
+    weights = so2_weights(0.08)
+    assert loaded_orbit_offset(weights, 0.0, 0.0, 0.25) < 0.02  # no bias, no feedback: centred
+    offsets = [loaded_orbit_offset(weights, 0.01, gain, 0.25) for gain in (0.0, 0.12, 0.2, 0.28, 0.36)]
+    assert all(a < b for a, b in zip(offsets, offsets[1:]))  # grows with γ·L
+    assert offsets[2] < 0.327 < offsets[4]  # the authors' guard: γ = 0.2 passes, 0.36 does not

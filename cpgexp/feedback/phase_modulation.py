@@ -53,6 +53,26 @@ def phase_response(weights: np.ndarray, bias: float, gain: float, load: float,
     return psi[order], shift[order]
 
 
+def _under_load(weights: np.ndarray, bias: float, gain: float, load: float,
+                updates: int) -> np.ndarray:
+    """o1, o2 of one oscillator driven by PM at a constant load F/mg: (updates, 2)."""
+    osc = SO2Oscillators(weights, bias, np.array([[0.01], [0.01]]))
+    pm = PhaseModulation(gain, body_weight_n=1.0)
+    return np.array([osc.step(pm(np.array([load]), osc))[:, 0] for _ in range(updates)])
+
+
+def loaded_orbit_offset(weights: np.ndarray, bias: float, gain: float, load: float,
+                        updates: int = 3000) -> float:
+    """Distance of the orbit centre from the origin under PM at a constant load F/mg.
+
+    Why: f1 = -γ L cos(o1) never changes sign, so a steady load (a locked leg, a payload,
+    a smoothed GRF) shifts the orbit; the authors' analysis rejects trials whose orbit
+    centre lies 0.327 or more from the origin (docs/metrics.md).
+    """
+    tail = _under_load(weights, bias, gain, load, updates)[updates // 2:]
+    return float(np.linalg.norm(tail.mean(axis=0)))
+
+
 def stall_load(weights: np.ndarray, bias: float, gain: float, updates: int = 3000,
                tolerance: float = 1e-3) -> float:
     """The smallest constant load F/mg at which PM stops the oscillator (a fixed point).
@@ -63,12 +83,8 @@ def stall_load(weights: np.ndarray, bias: float, gain: float, updates: int = 300
     f1 = -γ L cos(o1) acts as a bias, so the threshold falls as 1/γ. Bisection on L.
     """
     def stalls(load: float) -> bool:
-        osc = SO2Oscillators(weights, bias, np.array([[0.01], [0.01]]))
-        pm = PhaseModulation(gain, body_weight_n=1.0)
-        o1 = np.empty(updates)
-        for n in range(updates):
-            o1[n] = osc.step(pm(np.array([load]), osc))[0, 0]
-        return np.ptp(o1[updates // 2:]) < 0.05
+        o1 = _under_load(weights, bias, gain, load, updates)[updates // 2:, 0]
+        return np.ptp(o1) < 0.05
 
     if gain <= 0 or not stalls(10.0):
         return float("inf")
