@@ -193,6 +193,21 @@ class SimConfig:
 
 
 @dataclass
+class MujocoSimConfig(SimConfig):
+    """SimConfig for MuJoCo, plus how PyBullet's velocity-constraint servo is emulated
+    (docs/engines.md): the fraction of the joint's speed error its servo removes per physics
+    step (PyBullet's motor removes all of it: 1)."""
+
+    name: str = "mujoco"
+    servo_correction_per_step: float = 1.0
+    foot_contacts_only: bool = True  # only the feet touch the floor (as measured in PyBullet)
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        check_range(self, "servo_correction_per_step", 0.0, 1.0, low_open=True)
+
+
+@dataclass
 class MetricsConfig:
     window: int = 50
     threshold: float = 0.7
@@ -254,7 +269,7 @@ def schemas() -> dict[str, dict[str, type]]:
         "cpg": {"so2": SO2Config},
         "feedback": {"pm": PhaseModulationConfig, "pr": PhaseResetConfig, "none": NoFeedbackConfig},
         "scenario": {name: ScenarioConfig for name in ("normal", "noise", "damage", "load")},
-        "sim": {"pybullet": SimConfig},
+        "sim": {"pybullet": SimConfig, "mujoco": MujocoSimConfig},
         "learner": _learner_schemas(),
     }
 

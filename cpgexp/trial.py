@@ -54,6 +54,15 @@ def feedback_param(cfg: ExperimentConfig) -> float:
             "pr": getattr(cfg.feedback, "threshold", None)}.get(cfg.feedback.name, float("nan"))
 
 
+def world_class(engine: str) -> type:
+    """The quadruped world of a physics engine (`sim.name`); only the chosen engine is imported."""
+    if engine == "mujoco":
+        from cpgexp.engines.mujoco import MujocoQuadrupedWorld
+
+        return MujocoQuadrupedWorld
+    return QuadrupedWorld
+
+
 def simulate(cfg: ExperimentConfig, gui: bool = False) -> tuple[Trace, dict]:
     """Run one trial; returns its trace and the facts the metrics need."""
     rng = np.random.default_rng(cfg.seed)
@@ -64,7 +73,7 @@ def simulate(cfg: ExperimentConfig, gui: bool = False) -> tuple[Trace, dict]:
     cpg = SO2Oscillators(weights, cfg.cpg.bias, start)
     motor_map = MotorMap(cfg.robot)
     locked_pose = motor_map(np.zeros((2, len(LEGS))))  # a damaged leg stays at its offsets
-    world = QuadrupedWorld(cfg.robot, cfg.scenario, sim, gui=gui)
+    world = world_class(sim.name)(cfg.robot, cfg.scenario, sim, gui=gui)
     try:
         body_weight_n = world.robot_mass * GRAVITY
         feedback = make_feedback(cfg, body_weight_n)

@@ -1,0 +1,238 @@
+"""MuJoCo world with the Lilibot-like quadruped: the only place the quadruped meets mujoco.
+
+The robot is urdf/quadruped.urdf read by MuJoCo's own URDF compiler; floor, free joint,
+servos, foot pads, GRF sensors, the hold weld and the S4 payload are added to that spec in
+code, so there is no second robot model to keep in sync. Every choice below reproduces
+what PyBullet does with the same config (measured; docs/engines.md):
+
+- Servo. PyBullet's POSITION_CONTROL is a velocity constraint: each physics step it applies
+  the impulse (at most max_torque·dt) that makes the joint speed equal
+  kp·(q*-q)/dt + (1-kd)·q̇, with kp = servo_gain_per_s·dt, i.e. the target speed is
+  servo_gain_per_s·(q*-q) - (kd-1)·q̇, then clamps the speed to maxJointVelocity. Here it is a
+  constraint too: a joint equality q = target whose reference acceleration
+  -b (kd q̇ + gain (q - target)), b = 1/dt, asks for the same speed within one step. A
+  MuJoCo actuator cannot do this: a stiff one saturates at 4.1 N·m on the 0.17 g·m² shank
+  and its clamped force, applied explicitly, overshoots by ~100 rad/s per step. The
+  constraint has no force limit (PyBullet's binds in under 0.2 % of a trial's samples). The
+  joint speed limit is a clamp on the target's lead per control update, so the joint covers
+  at most max_speed·Δt per update.
+- Foot pad. MuJoCo's contact is mass-normalised (solref is a time constant and a damping
+  ratio), PyBullet's is a spring k and damper c in newtons: the pad's time constant
+  sqrt(m/k) and damping ratio c/(2 sqrt(k m)) are matched for a foot carrying a quarter of
+  the weight.
+- Friction. Bullet multiplies the two bodies' friction coefficients, so foot against floor
+  is foot_friction², as set here.
+- Foot depth (drop height, fall threshold) is measured as PyBullet measures it, from its
+  axis-aligned box of the rotated foot, so both engines run the same protocol.
+- GRF. A touch sensor per foot (normal contact force), averaged over the substeps.
+"""
+
+from __future__ import annotations
+
+import math
+
+import mujoco
+import numpy as np
+
+from cpgexp.config import LEGS, MujocoSimConfig, QuadrupedConfig, ScenarioConfig, SimConfig, resolve_path
+from cpgexp.robots.quadruped import GRAVITY, JOINTS_PER_LEG, Observation
+
+PAYLOAD_SIZE_M = np.array([0.08, 0.10, 0.03])  # the S4 box, as in the PyBullet world
+BODY_HALF_HEIGHT_M = 0.025
+# below this contact time constant MuJoCo's stiff pads make the standing robot's hind legs
+# hop in a limit cycle at 240 Hz (docs/engines.md); the default pad (7.9 ms) is clamped to it
+MIN_PAD_TIMECONST_S = 0.02
+# PyBullet's foot AABB: the sphere plus a 1 mm margin, as a cube rotated with the shank
+AABB_MARGIN_M = 0.001
+# the servo constraint's impedance: near 1, so loads barely bend the joint (PyBullet's motor
+# constraint has no steady-state error while below its torque limit)
+SERVO_IMPEDANCE = 0.99
+
+
+def build_model(robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig) -> mujoco.MjModel:
+    """Compile the URDF plus floor, servos, pads, sensors, hold weld and payload."""
+    urdf = resolve_path(robot.urdf)
+    if not urdf.is_file():
+        raise FileNotFoundError(f"robot.urdf: no such file: {urdf}")
+    spec = mujoco.MjSpec.from_file(str(urdf))
+    spec.option.timestep = 1.0 / (sim.control_hz * sim.physics_substeps)
+    spec.option.gravity = [0.0, 0.0, -GRAVITY]
+    spec.option.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
+    spec.option.iterations = sim.solver_iterations
+    servo_scale = getattr(sim, "servo_correction_per_step", MujocoSimConfig.servo_correction_per_step)
+    feet_only = getattr(sim, "foot_contacts_only", MujocoSimConfig.foot_contacts_only)
+    names = {j.name for j in spec.joints}
+    missing = [f"{leg}_{j}" for leg in LEGS for j in JOINTS_PER_LEG if f"{leg}_{j}" not in names]
+    if missing:
+        raise ValueError(f"robot.urdf {urdf} lacks joint {missing[0]!r}; needs <leg>_<joint> "
+                         f"for legs {LEGS} and joints {JOINTS_PER_LEG}")
+    base = spec.body("base")
+    base.add_freejoint(name="root")
+    mu = robot.foot_friction ** 2  # Bullet's combined friction is the product of both bodies'
+    floor = spec.worldbody.add_geom(name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE,
+                                    size=[0, 0, 1], friction=[mu, 0, 0], contype=0, conaffinity=1)
+    floor.condim = 3
+    robot_mass = sum(b.mass for b in spec.bodies)
+    feet = [spec.body(f"{leg}_shank") for leg in LEGS]
+    for geom in spec.geoms:  # robot geoms touch the floor only, never each other
+        if geom.name == "floor":
+            continue
+        is_foot = geom.type == mujoco.mjtGeom.mjGEOM_SPHERE
+        geom.contype = 1 if (is_foot or not feet_only) else 0
+        geom.conaffinity = 0
+        geom.condim = 3
+        geom.friction = [mu, 0, 0]
+        if is_foot and robot.foot_stiffness_n_m > 0:
+            foot_mass = robot_mass / len(LEGS)
+            timeconst = max(math.sqrt(foot_mass / robot.foot_stiffness_n_m), MIN_PAD_TIMECONST_S)
+            dampratio = robot.foot_damping_n_s_m / (2.0 * math.sqrt(robot.foot_stiffness_n_m * foot_mass))
+            geom.solref = [timeconst, dampratio]
+    for leg, foot in zip(LEGS, feet):
+        sphere = next(g for g in spec.geoms if g.parent.name == foot.name and g.type == mujoco.mjtGeom.mjGEOM_SPHERE)
+        foot.add_site(name=f"{leg}_foot", pos=sphere.pos, size=[sphere.size[0] * 1.5, 0, 0])
+        spec.add_sensor(name=f"{leg}_grf", type=mujoco.mjtSensor.mjSENS_TOUCH,
+                        objtype=mujoco.mjtObj.mjOBJ_SITE, objname=f"{leg}_foot")
+    # the servo: one joint equality per joint whose target (eq_data[0]) is set every update
+    # and whose reference acceleration -b (q̇ + gain (q - target)), b = 1/dt, demands the
+    # joint speed gain·(target - q) within one step, as PyBullet's motor constraint does
+    rate = 1.0 / spec.option.timestep
+    for leg in LEGS:
+        for joint in JOINTS_PER_LEG:
+            name = f"{leg}_{joint}"
+            spec.add_equality(name=name, type=mujoco.mjtEq.mjEQ_JOINT, objtype=mujoco.mjtObj.mjOBJ_JOINT,
+                              name1=name, solref=[-rate * robot.servo_gain_per_s * servo_scale,
+                                                  -rate * robot.velocity_gain * servo_scale],
+                              solimp=[SERVO_IMPEDANCE, SERVO_IMPEDANCE, 0.001, 0.5, 2.0])
+    holder = spec.worldbody.add_body(name="holder", mocap=True)
+    spec.add_equality(name="hold", type=mujoco.mjtEq.mjEQ_WELD, objtype=mujoco.mjtObj.mjOBJ_BODY,
+                      name1="base", name2="holder", active=False,
+                      data=[0.0] * 6 + [1.0, 0.0, 0.0, 0.0, 1.0, 0.0])
+    if scenario.payload_kg > 0:
+        payload = base.add_body(name="payload", pos=[scenario.payload_offset_x_m, 0.0,
+                                                     BODY_HALF_HEIGHT_M + PAYLOAD_SIZE_M[2] / 2])
+        payload.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=(PAYLOAD_SIZE_M / 2).tolist(),
+                         mass=scenario.payload_kg, contype=0 if feet_only else 1, conaffinity=0,
+                         friction=[mu, 0, 0])
+    del holder
+    return spec.compile()
+
+
+def rpy_from_quat(wxyz: np.ndarray) -> np.ndarray:
+    """Roll, pitch, yaw as PyBullet's getEulerFromQuaternion gives them."""
+    w, x, y, z = wxyz
+    roll = math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
+    pitch = math.asin(max(-1.0, min(1.0, 2 * (w * y - z * x))))
+    yaw = math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
+    return np.array([roll, pitch, yaw])
+
+
+class MujocoQuadrupedWorld:
+    """The QuadrupedWorld contract (cpgexp.robots.quadruped) on MuJoCo."""
+
+    def __init__(self, robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig,
+                 gui: bool = False) -> None:
+        if gui:
+            raise ValueError("sim=mujoco has no --gui window; use sim=pybullet for it")
+        self.robot_cfg, self.scenario, self.sim = robot, scenario, sim
+        self.model = build_model(robot, scenario, sim)
+        self.data = mujoco.MjData(self.model)
+        m = self.model
+        self._qpos = np.array([[m.jnt_qposadr[m.joint(f"{leg}_{j}").id] for j in JOINTS_PER_LEG]
+                               for leg in LEGS]).ravel()
+        self._dof = np.array([[m.jnt_dofadr[m.joint(f"{leg}_{j}").id] for j in JOINTS_PER_LEG]
+                              for leg in LEGS]).ravel()
+        self._servos = np.array([m.equality(f"{leg}_{j}").id for leg in LEGS for j in JOINTS_PER_LEG])
+        self._grf = np.array([m.sensor_adr[m.sensor(f"{leg}_grf").id] for leg in LEGS])
+        self._feet = np.array([m.site(f"{leg}_foot").id for leg in LEGS])
+        self._foot_radius = float(m.site_size[self._feet[0], 0]) / 1.5
+        self._hold = m.equality("hold").id
+        payload = m.body("payload").id if scenario.payload_kg > 0 else -1
+        self.robot_mass = float(sum(m.body_mass[b] for b in range(1, m.nbody) if b != payload))
+        self.payload_mass = float(m.body_mass[payload]) if payload >= 0 else 0.0
+        self._locked = np.zeros((len(LEGS), 3), dtype=bool)
+        if scenario.locked_leg:
+            self._locked[LEGS.index(scenario.locked_leg), 1:] = True  # hip2 and knee of that leg
+        # clamp the target's lead so a first-order approach at servo_gain_per_s covers at
+        # most max_speed·Δt per control update: the speed limit, held on average per update
+        update_s = 1.0 / sim.control_hz
+        decay = 1.0 - math.exp(-robot.servo_gain_per_s * update_s)
+        self._max_lead = robot.max_speed_rad_s * update_s / decay
+        mujoco.mj_forward(m, self.data)
+
+    @property
+    def total_mass(self) -> float:
+        return self.robot_mass + self.payload_mass
+
+    def hold_in_air(self, height: float) -> None:
+        """Fix the body at `height`, level (legs free to move), as the paper's initialisation."""
+        d = self.data
+        d.qpos[0:3] = [0.0, 0.0, height]
+        d.qpos[3:7] = [1.0, 0.0, 0.0, 0.0]
+        d.qvel[0:6] = 0.0
+        d.mocap_pos[0] = [0.0, 0.0, height]
+        d.mocap_quat[0] = [1.0, 0.0, 0.0, 0.0]
+        d.eq_active[self._hold] = 1
+        mujoco.mj_forward(self.model, d)
+
+    def release(self) -> None:
+        self.data.eq_active[self._hold] = 0
+
+    def _targets(self, hip2_knee: np.ndarray) -> np.ndarray:
+        targets = np.empty((len(LEGS), 3))
+        targets[:, 0] = self.robot_cfg.hip1_rad
+        targets[:, 1:] = np.asarray(hip2_knee).T
+        return targets
+
+    def set_joint_positions(self, hip2_knee: np.ndarray) -> None:
+        """Teleport joints to a pose (2, K) with zero velocity: the start of a trial."""
+        d = self.data
+        d.qpos[self._qpos] = self._targets(hip2_knee).ravel()
+        d.qvel[self._dof] = 0.0
+        mujoco.mj_forward(self.model, d)
+
+    def step(self, hip2_knee: np.ndarray, locked_pose: np.ndarray | None = None) -> Observation:
+        """Command position targets (2, K) for one control update and advance the physics.
+
+        Joints locked by the scenario keep `locked_pose` (2, K) with a stiff, strong motor.
+        """
+        m, d = self.model, self.data
+        targets = self._targets(hip2_knee)
+        if locked_pose is not None and self._locked.any():
+            targets = np.where(self._locked, self._targets(locked_pose), targets)
+        q = d.qpos[self._qpos]
+        m.eq_data[self._servos, 0] = q + np.clip(targets.ravel() - q, -self._max_lead, self._max_lead)
+        substeps = self.sim.physics_substeps
+        if self.sim.grf_every_substep:
+            grf = np.zeros(len(LEGS))
+            for _ in range(substeps):
+                mujoco.mj_step(m, d)
+                grf += d.sensordata[self._grf]
+            grf /= substeps
+        else:
+            mujoco.mj_step(m, d, substeps)
+            grf = d.sensordata[self._grf].copy()
+        return Observation(
+            grf=grf,
+            joint_torque=d.efc_force[self._servos].copy(),  # servo rows come first
+            joint_velocity=d.qvel[self._dof].copy(),
+            base_position=d.qpos[0:3].copy(),
+            base_rpy=rpy_from_quat(d.qpos[3:7]),
+        )
+
+    def foot_depth(self, hip2_knee: np.ndarray) -> float:
+        """Depth of the lowest foot below the base origin in a pose (2, K), body level."""
+        m, d = self.model, self.data
+        saved_qpos, saved_qvel = d.qpos.copy(), d.qvel.copy()
+        d.qpos[3:7] = [1.0, 0.0, 0.0, 0.0]
+        d.qpos[self._qpos] = self._targets(hip2_knee).ravel()
+        mujoco.mj_kinematics(m, d)
+        # as PyBullet measures it (its trials' drop height and fall threshold): the bottom of
+        # the world AABB of the foot's margin cube, i.e. half-extent (r + margin)·Σ|R_z,:|
+        half = (self._foot_radius + AABB_MARGIN_M) * np.abs(d.site_xmat[self._feet, 6:9]).sum(axis=1)
+        depth = float(d.qpos[2] - (d.site_xpos[self._feet, 2] - half).min())
+        d.qpos[:], d.qvel[:] = saved_qpos, saved_qvel
+        mujoco.mj_forward(m, d)
+        return depth
+
+    def close(self) -> None:
+        self.model = self.data = None
