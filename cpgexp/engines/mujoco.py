@@ -19,7 +19,9 @@ what PyBullet does with the same config (measured; docs/engines.md):
 - Foot pad. MuJoCo's contact is mass-normalised (solref is a time constant and a damping
   ratio), PyBullet's is a spring k and damper c in newtons: the pad's time constant
   sqrt(m/k) and damping ratio c/(2 sqrt(k m)) are matched for a foot carrying a quarter of
-  the weight.
+  the weight (the static sink is MuJoCo's own: 2.6 mm standing, against PyBullet's 0.8 mm).
+- Joint damping. The URDF's is dropped: PyBullet's motor constraint cancels it, while MuJoCo
+  integrates it after the constraint solve and would slow the servo.
 - Friction. Bullet multiplies the two bodies' friction coefficients, so foot against floor
   is foot_friction², as set here.
 - Foot depth (drop height, fall threshold) is measured as PyBullet measures it, from its
@@ -39,9 +41,6 @@ from cpgexp.robots.quadruped import GRAVITY, JOINTS_PER_LEG, Observation
 
 PAYLOAD_SIZE_M = np.array([0.08, 0.10, 0.03])  # the S4 box, as in the PyBullet world
 BODY_HALF_HEIGHT_M = 0.025
-# below this contact time constant MuJoCo's stiff pads make the standing robot's hind legs
-# hop in a limit cycle at 240 Hz (docs/engines.md); the default pad (7.9 ms) is clamped to it
-MIN_PAD_TIMECONST_S = 0.02
 # PyBullet's foot AABB: the sphere plus a 1 mm margin, as a cube rotated with the shank
 AABB_MARGIN_M = 0.001
 # the servo constraint's impedance: near 1, so loads barely bend the joint (PyBullet's motor
@@ -66,6 +65,11 @@ def build_model(robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig
     if missing:
         raise ValueError(f"robot.urdf {urdf} lacks joint {missing[0]!r}; needs <leg>_<joint> "
                          f"for legs {LEGS} and joints {JOINTS_PER_LEG}")
+    for joint in spec.joints:
+        # PyBullet applies the URDF's joint damping before its motor constraint, which then
+        # cancels it; MuJoCo integrates damping after the constraint solve (implicitly), which
+        # would slow the 0.17 g·m² shank's servo response by a fifth
+        joint.damping = [0.0, 0.0, 0.0]
     base = spec.body("base")
     base.add_freejoint(name="root")
     mu = robot.foot_friction ** 2  # Bullet's combined friction is the product of both bodies'
@@ -84,7 +88,7 @@ def build_model(robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig
         geom.friction = [mu, 0, 0]
         if is_foot and robot.foot_stiffness_n_m > 0:
             foot_mass = robot_mass / len(LEGS)
-            timeconst = max(math.sqrt(foot_mass / robot.foot_stiffness_n_m), MIN_PAD_TIMECONST_S)
+            timeconst = math.sqrt(foot_mass / robot.foot_stiffness_n_m)  # MuJoCo keeps it ≥ 2 dt
             dampratio = robot.foot_damping_n_s_m / (2.0 * math.sqrt(robot.foot_stiffness_n_m * foot_mass))
             geom.solref = [timeconst, dampratio]
     for leg, foot in zip(LEGS, feet):
@@ -154,8 +158,8 @@ class MujocoQuadrupedWorld:
             self._locked[LEGS.index(scenario.locked_leg), 1:] = True  # hip2 and knee of that leg
         # clamp the target's lead so a first-order approach at servo_gain_per_s covers at
         # most max_speed·Δt per control update: the speed limit, held on average per update
-        update_s = 1.0 / sim.control_hz
-        decay = 1.0 - math.exp(-robot.servo_gain_per_s * update_s)
+        update_s = 1.0 / sim.control_hz  # the error shrinks by (1 - gain·dt) per physics step
+        decay = 1.0 - (1.0 - robot.servo_gain_per_s / (sim.control_hz * sim.physics_substeps)) ** sim.physics_substeps
         self._max_lead = robot.max_speed_rad_s * update_s / decay
         mujoco.mj_forward(m, self.data)
 
