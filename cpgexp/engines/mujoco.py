@@ -54,6 +54,7 @@ def build_model(robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig
     if not urdf.is_file():
         raise FileNotFoundError(f"robot.urdf: no such file: {urdf}")
     spec = mujoco.MjSpec.from_file(str(urdf))
+    spec.compiler.fusestatic = False  # keep the S4 payload a body of its own (URDF default: fused)
     spec.option.timestep = 1.0 / (sim.control_hz * sim.physics_substeps)
     spec.option.gravity = [0.0, 0.0, -GRAVITY]
     spec.option.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
@@ -107,7 +108,7 @@ def build_model(robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig
                               name1=name, solref=[-rate * robot.servo_gain_per_s * servo_scale,
                                                   -rate * robot.velocity_gain * servo_scale],
                               solimp=[SERVO_IMPEDANCE, SERVO_IMPEDANCE, 0.001, 0.5, 2.0])
-    holder = spec.worldbody.add_body(name="holder", mocap=True)
+    spec.worldbody.add_body(name="holder", mocap=True)
     spec.add_equality(name="hold", type=mujoco.mjtEq.mjEQ_WELD, objtype=mujoco.mjtObj.mjOBJ_BODY,
                       name1="base", name2="holder", active=False,
                       data=[0.0] * 6 + [1.0, 0.0, 0.0, 0.0, 1.0, 0.0])
@@ -117,7 +118,6 @@ def build_model(robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig
         payload.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=(PAYLOAD_SIZE_M / 2).tolist(),
                          mass=scenario.payload_kg, contype=0 if feet_only else 1, conaffinity=0,
                          friction=[mu, 0, 0])
-    del holder
     return spec.compile()
 
 
