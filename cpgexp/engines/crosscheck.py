@@ -73,7 +73,7 @@ def joint_angle(world, index: int) -> float:
     """Angle of joint `index` (leg-major, hip1/hip2/knee) in either engine's world."""
     if hasattr(world, "client"):
         return world.client.getJointState(world.body, world.joint_list[index])[0]
-    return float(world.data.qpos[world._qpos[index]])
+    return float(world.data.qpos[world._qpos][index])
 
 
 def step_response(world, step_rad: float, updates: int = 30, leg: str = "RF",

@@ -57,7 +57,8 @@ def build_model(robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig
     spec.compiler.fusestatic = False  # keep the S4 payload a body of its own (URDF default: fused)
     spec.option.timestep = 1.0 / (sim.control_hz * sim.physics_substeps)
     spec.option.gravity = [0.0, 0.0, -GRAVITY]
-    spec.option.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
+    spec.option.integrator = mujoco.mjtIntegrator.mjINT_EULER  # semi-implicit; no damping to treat
+    spec.option.jacobian = mujoco.mjtJacobian.mjJAC_DENSE  # 18 dofs: dense is ~8 % faster
     spec.option.iterations = sim.solver_iterations
     servo_scale = getattr(sim, "servo_correction_per_step", MujocoSimConfig.servo_correction_per_step)
     feet_only = getattr(sim, "foot_contacts_only", MujocoSimConfig.foot_contacts_only)
@@ -121,9 +122,16 @@ def build_model(robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig
     return spec.compile()
 
 
+def _index(indices: list[int]) -> slice | np.ndarray:
+    """A slice where the indices are consecutive (the URDF's order): cheaper per update."""
+    if all(b == a + 1 for a, b in zip(indices, indices[1:])):
+        return slice(int(indices[0]), int(indices[-1]) + 1)
+    return np.array(indices)
+
+
 def rpy_from_quat(wxyz: np.ndarray) -> np.ndarray:
     """Roll, pitch, yaw as PyBullet's getEulerFromQuaternion gives them."""
-    w, x, y, z = wxyz
+    w, x, y, z = wxyz.tolist()
     roll = math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
     pitch = math.asin(max(-1.0, min(1.0, 2 * (w * y - z * x))))
     yaw = math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
@@ -141,12 +149,11 @@ class MujocoQuadrupedWorld:
         self.model = build_model(robot, scenario, sim)
         self.data = mujoco.MjData(self.model)
         m = self.model
-        self._qpos = np.array([[m.jnt_qposadr[m.joint(f"{leg}_{j}").id] for j in JOINTS_PER_LEG]
-                               for leg in LEGS]).ravel()
-        self._dof = np.array([[m.jnt_dofadr[m.joint(f"{leg}_{j}").id] for j in JOINTS_PER_LEG]
-                              for leg in LEGS]).ravel()
-        self._servos = np.array([m.equality(f"{leg}_{j}").id for leg in LEGS for j in JOINTS_PER_LEG])
-        self._grf = np.array([m.sensor_adr[m.sensor(f"{leg}_grf").id] for leg in LEGS])
+        names = [f"{leg}_{j}" for leg in LEGS for j in JOINTS_PER_LEG]
+        self._qpos = _index([m.jnt_qposadr[m.joint(n).id] for n in names])
+        self._dof = _index([m.jnt_dofadr[m.joint(n).id] for n in names])
+        self._servos = _index([m.equality(n).id for n in names])
+        self._grf = _index([m.sensor_adr[m.sensor(f"{leg}_grf").id] for leg in LEGS])
         self._feet = np.array([m.site(f"{leg}_foot").id for leg in LEGS])
         self._foot_radius = float(m.site_size[self._feet[0], 0]) / 1.5
         self._hold = m.equality("hold").id
@@ -156,6 +163,7 @@ class MujocoQuadrupedWorld:
         self._locked = np.zeros((len(LEGS), 3), dtype=bool)
         if scenario.locked_leg:
             self._locked[LEGS.index(scenario.locked_leg), 1:] = True  # hip2 and knee of that leg
+        self._any_locked = bool(self._locked.any())
         # clamp the target's lead so a first-order approach at servo_gain_per_s covers at
         # most max_speed·Δt per control update: the speed limit, held on average per update
         update_s = 1.0 / sim.control_hz  # the error shrinks by (1 - gain·dt) per physics step
@@ -201,7 +209,7 @@ class MujocoQuadrupedWorld:
         """
         m, d = self.model, self.data
         targets = self._targets(hip2_knee)
-        if locked_pose is not None and self._locked.any():
+        if locked_pose is not None and self._any_locked:
             targets = np.where(self._locked, self._targets(locked_pose), targets)
         q = d.qpos[self._qpos]
         m.eq_data[self._servos, 0] = q + np.clip(targets.ravel() - q, -self._max_lead, self._max_lead)
