@@ -1,7 +1,9 @@
 """Throughput, scaling and memory figures (DESIGN.md §7), measured in one process run.
 
+Every figure is measured for each engine (sim=pybullet, sim=mujoco) in the same run, so
+the two are compared under the same machine load.
 raw: physics steps per second of the default quadruped standing with its motors holding a
-pose and nothing else (the engine's limit). trial: a full default trial, as simulated
+pose and nothing else (the engine's limit; MuJoCo steps them in one mj_step call). trial: a full default trial, as simulated
 seconds per wall second and as physics steps per second over raw. scale: trials per minute
 with 1 and with 2 local workers. memory: the largest worker's peak RSS, and the RSS growth
 of one worker over many consecutive trials.
@@ -20,19 +22,29 @@ from cpgexp.executors import run_local
 from cpgexp.studies import TrialSpec, run_spec
 
 
+ENGINES = ("pybullet", "mujoco")
+PAPER_STUDY_TRIALS = 765  # Fig. 4 (390 trials), Fig. 5 (255), Fig. 7-9 (120): 15 seeds each
+
+
 def raw_steps_per_s(cfg: ExperimentConfig, steps: int = 2400) -> float:
     import numpy as np
 
     from cpgexp.motor_map import MotorMap
-    from cpgexp.robots.quadruped import QuadrupedWorld
+    from cpgexp.trial import world_class
 
-    world = QuadrupedWorld(cfg.robot, cfg.scenario, cfg.sim)
+    world = world_class(cfg.sim.name)(cfg.robot, cfg.scenario, cfg.sim)
     try:
         pose = MotorMap(cfg.robot)(np.zeros((2, 4)))
         world.hold_in_air(world.foot_depth(pose) + 0.001)
         world.set_joint_positions(pose)
         world.release()
         world.step(pose)  # motors set once; from here on only the engine runs
+        if cfg.sim.name == "mujoco":
+            from cpgexp.engines.mujoco import step_physics
+
+            began = time.perf_counter()
+            step_physics(world, steps)
+            return steps / (time.perf_counter() - began)
         step = world.client.stepSimulation
         began = time.perf_counter()
         for _ in range(steps):
@@ -81,41 +93,58 @@ def _trials_per_min(specs: list[dict], jobs: int) -> tuple[float, float]:
 
 
 def run_bench(overrides: list[str], trials: int = 6, memory_trials: int = 200,
-              on_stage: Callable[[str], None] | None = None) -> dict[str, float]:
-    """All figures of `cpgexp bench` for the config composed from `overrides`."""
-    stage = on_stage or (lambda name: None)
-    cfg = compose(overrides)
-    sim = cfg.sim
-    figures: dict[str, float] = {"physics_hz": sim.control_hz * sim.physics_substeps,
-                                 "solver_iterations": sim.solver_iterations}
-    stage("raw engine speed")
-    figures["raw_steps_per_s"] = raw_steps_per_s(cfg)
+              on_stage: Callable[[str], None] | None = None,
+              engines: tuple[str, ...] = ENGINES) -> dict[str, dict[str, float]]:
+    """Per engine, all figures of `cpgexp bench` for the config composed from `overrides`.
 
-    stage("one full trial")
+    Each stage runs on every engine in turn before the next stage, so that a change in the
+    machine's load between stages hits both engines' figures alike."""
+    stage = on_stage or (lambda name: None)
+    cfgs = {e: compose([*overrides, f"sim={e}"]) for e in engines}
+    figures: dict[str, dict[str, float]] = {e: {} for e in engines}
+
+    def each(name: str, measure: Callable[[str, ExperimentConfig], dict[str, float]]) -> None:
+        for engine, cfg in cfgs.items():
+            stage(f"{engine}: {name}")
+            figures[engine].update(measure(engine, cfg))
+
+    each("raw engine speed", lambda e, cfg: {
+        "physics_hz": cfg.sim.control_hz * cfg.sim.physics_substeps,
+        "solver_iterations": cfg.sim.solver_iterations, "raw_steps_per_s": raw_steps_per_s(cfg)})
+    each("one full trial", lambda e, cfg: _one_trial(cfg, figures[e]["raw_steps_per_s"]))
+    each(f"{trials} trials on 1 worker", lambda e, cfg: {
+        "trials_per_min_1_worker": _trials_per_min(_specs(cfg, trials), 1)[0]})
+    each(f"{2 * trials} trials on 2 workers", lambda e, cfg: _two_workers(cfg, trials, figures[e]))
+    each(f"memory over {memory_trials} consecutive short trials in one worker",
+         lambda e, cfg: _memory(overrides + [f"sim={e}"], cfg, memory_trials))
+    return figures
+
+
+def _one_trial(cfg: ExperimentConfig, raw: float) -> dict[str, float]:
+    sim = cfg.sim
     began = time.perf_counter()
     row = run_spec(_specs(cfg, 1)[0])
     wall = time.perf_counter() - began
     simulated_s = sim.hold_updates / sim.control_hz + sim.duration_s
-    figures["trial_wall_s"] = wall
-    figures["trial_realtime_factor"] = simulated_s / wall
     physics_steps = simulated_s * sim.control_hz * sim.physics_substeps
-    figures["trial_over_raw"] = physics_steps / wall / figures["raw_steps_per_s"]
-    figures["trial_status_ok"] = float(row["status"] in ("ok", "fell"))
+    return {"trial_wall_s": wall, "trial_realtime_factor": simulated_s / wall,
+            "trial_over_raw": physics_steps / wall / raw,
+            "trial_status_ok": float(row["status"] in ("ok", "fell"))}
 
-    stage(f"{trials} trials on 1 worker")
-    figures["trials_per_min_1_worker"], _ = _trials_per_min(_specs(cfg, trials), 1)
-    stage(f"{2 * trials} trials on 2 workers")
-    figures["trials_per_min_2_workers"], _ = _trials_per_min(_specs(cfg, 2 * trials), 2)
-    figures["speedup_2_workers"] = figures["trials_per_min_2_workers"] / figures["trials_per_min_1_worker"]
 
-    stage(f"memory over {memory_trials} consecutive short trials in one worker")
+def _two_workers(cfg: ExperimentConfig, trials: int, so_far: dict[str, float]) -> dict[str, float]:
+    per_min = _trials_per_min(_specs(cfg, 2 * trials), 2)[0]
+    return {"trials_per_min_2_workers": per_min,
+            "speedup_2_workers": per_min / so_far["trials_per_min_1_worker"],
+            "paper_studies_min_2_workers": PAPER_STUDY_TRIALS / per_min}
+
+
+def _memory(overrides: list[str], cfg: ExperimentConfig, memory_trials: int) -> dict[str, float]:
     short = compose(overrides + ["sim.duration_s=1", "sim.hold_updates=30"])
     context = multiprocessing.get_context("fork")
     with cf.ProcessPoolExecutor(max_workers=1, mp_context=context) as pool:
         warm, last, peak_short = pool.submit(_memory_run, (_specs(short, 1)[0], memory_trials)).result()
     with cf.ProcessPoolExecutor(max_workers=1, mp_context=context) as pool:
         peak_full = pool.submit(_memory_run, (_specs(cfg, 1)[0], 0)).result()[2]
-    figures["peak_rss_mb"] = max(peak_short, peak_full)
-    figures["rss_growth_mb"] = last - warm
-    figures["memory_trials"] = memory_trials
-    return figures
+    return {"peak_rss_mb": max(peak_short, peak_full), "rss_growth_mb": last - warm,
+            "memory_trials": memory_trials}

@@ -349,13 +349,18 @@ def bench(overrides: Optional[list[str]] = OverridesArg, out: Optional[Path] = O
           trials: int = typer.Option(6, "--trials", help="full trials per worker for the scaling figures"),
           memory_trials: int = typer.Option(200, "--memory-trials",
                                             help="consecutive trials for the RSS growth figure")) -> None:
-    """Throughput, scaling and memory of the default trial; writes bench.csv (metric,value)."""
+    """Throughput, scaling and memory of the default trial on each engine, side by side;
+    writes bench.csv (metric, one column per engine, and MuJoCo over PyBullet)."""
     import csv
 
-    from cpgexp.bench import run_bench
+    from cpgexp.bench import ENGINES, run_bench
 
     if trials < 1 or memory_trials < 1:
         fail(f"--trials {trials} / --memory-trials {memory_trials}: must be at least 1")
+    picked = [o for o in (overrides or []) if o.startswith("sim=")]
+    if picked:
+        fail(f"{picked[0]}: bench runs every engine ({', '.join(ENGINES)}) side by side; "
+             "drop the sim= override")
     load_config(overrides)
     try:
         folder = new_run_dir("bench", out, "bench")
@@ -364,16 +369,21 @@ def bench(overrides: Optional[list[str]] = OverridesArg, out: Optional[Path] = O
     with console.status("bench") as status:
         figures = run_bench(list(overrides or []), trials, memory_trials,
                             on_stage=lambda name: status.update(f"bench: {name}"))
+    ratio = "mujoco_over_pybullet"
+    rows = [(metric, [figures[e][metric] for e in ENGINES]) for metric in figures[ENGINES[0]]]
     with (folder / "bench.csv").open("w", newline="") as f:
         writer = csv.writer(f)
-        writer.writerow(["metric", "value"])
-        for metric, value in figures.items():
-            writer.writerow([metric, f"{value:.6g}"])
+        writer.writerow(["metric", *ENGINES, ratio])
+        for metric, values in rows:
+            writer.writerow([metric, *(f"{v:.6g}" for v in values), f"{values[1] / values[0]:.4g}"
+                             if values[0] else ""])
     table = Table(title="cpgexp bench", header_style="bold")
     table.add_column("metric")
-    table.add_column("value", justify="right")
-    for metric, value in figures.items():
-        table.add_row(metric, f"{value:.4g}")
+    for column in (*ENGINES, ratio):
+        table.add_column(column, justify="right")
+    for metric, values in rows:
+        table.add_row(metric, *(f"{v:.4g}" for v in values),
+                      f"{values[1] / values[0]:.3g}" if values[0] else "")
     console.print(table)
     console.print(f"results: {folder / 'bench.csv'}")
 

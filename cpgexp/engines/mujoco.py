@@ -248,3 +248,8 @@ class MujocoQuadrupedWorld:
 
     def close(self) -> None:
         self.model = self.data = None
+
+
+def step_physics(world: MujocoQuadrupedWorld, steps: int) -> None:
+    """Advance the physics `steps` steps in one call, motors as last commanded (bench: raw)."""
+    mujoco.mj_step(world.model, world.data, steps)
