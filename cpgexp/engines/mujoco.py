@@ -212,11 +212,13 @@ class MujocoQuadrupedWorld:
         if locked_pose is not None and self._any_locked:
             targets = np.where(self._locked, self._targets(locked_pose), targets)
         q = d.qpos[self._qpos]
-        m.eq_data[self._servos, 0] = q + np.clip(targets.ravel() - q, -self._max_lead, self._max_lead)
+        lead = np.minimum(np.maximum(targets.ravel() - q, -self._max_lead), self._max_lead)
+        m.eq_data[self._servos, 0] = q + lead
         substeps = self.sim.physics_substeps
         if self.sim.grf_every_substep:
-            grf = np.zeros(len(LEGS))
-            for _ in range(substeps):
+            mujoco.mj_step(m, d)
+            grf = d.sensordata[self._grf].copy()
+            for _ in range(substeps - 1):
                 mujoco.mj_step(m, d)
                 grf += d.sensordata[self._grf]
             grf /= substeps
