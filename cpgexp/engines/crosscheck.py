@@ -1,7 +1,10 @@
 """Cross-engine checks: the same URDF's mass properties and the same servo's step response,
 read from a PyBullet and a MuJoCo quadruped world (tests and docs/engines.md use these).
 
-`python -m cpgexp.engines.crosscheck FIGURE.png` draws the step-response figure.
+`python -m cpgexp.engines.crosscheck [FOLDER]` draws the step-response and GRF-trace figures
+(default docs/figures) and prints each engine's contact counts and GRF rises per cycle;
+`python -m cpgexp.engines.crosscheck table PYBULLET_RUN MUJOCO_RUN` prints the cross-engine
+tables of two compare-pm-pr results folders.
 """
 
 from __future__ import annotations
@@ -95,6 +98,59 @@ def step_response(world, step_rad: float, updates: int = 30, leg: str = "RF",
     return angles
 
 
+def contact_census(engine: str, overrides: list[str] = ()) -> tuple[dict[str, float], object]:
+    """One trial on `engine`, counting at each update's last substep the contact points of
+    each foot with the floor and those of any other part of the robot; returns the counts
+    (means per update after release) and the trial's trace."""
+    from cpgexp import trial
+
+    base = trial.world_class(engine)
+    counts: list[tuple[int, int]] = []
+
+    class Counting(base):
+        def step(self, *args, **kwargs):
+            obs = super().step(*args, **kwargs)
+            counts.append(_contacts(self))
+            return obs
+
+    cfg = compose([f"sim={engine}", *overrides])
+    saved, trial.world_class = trial.world_class, lambda name: Counting
+    try:
+        trace, _ = trial.simulate(cfg)
+    finally:
+        trial.world_class = saved
+    after = np.array(counts[trace.release:])
+    return {"foot_points_per_update": float(after[:, 0].mean()),
+            "other_points_per_update": float(after[:, 1].mean()),
+            "updates_with_other_contact": int((after[:, 1] > 0).sum())}, trace
+
+
+def _contacts(world) -> tuple[int, int]:
+    """(foot, other) contact points of the robot with the floor, now."""
+    if hasattr(world, "client"):
+        links = [p[3] for p in world.client.getContactPoints(world.body, world.plane)]
+        feet = sum(link in set(world.foot_links.tolist()) for link in links)
+        return feet, len(links) - feet
+    import mujoco
+
+    m, d = world.model, world.data
+    floor = m.geom("floor").id
+    geoms = [c.geom1 if c.geom2 == floor else c.geom2 for c in d.contact[:d.ncon]]
+    feet = sum(m.geom_type[g] == mujoco.mjtGeom.mjGEOM_SPHERE for g in geoms)
+    return feet, len(geoms) - feet
+
+
+def grf_rises_per_cycle(trace, threshold_n: float) -> float:
+    """Upward crossings of `threshold_n` by each leg's sensed GRF per CPG cycle (cycles:
+    upward zero crossings of each CPG's first output): 1 for one clean load per stride, more
+    where the force chatters; PR resets its oscillator on every one."""
+    grf, o1 = trace.grf[trace.release:], trace.cpg_outputs[trace.release:, 0, :]
+    above = grf > threshold_n
+    rises = (above[1:] & ~above[:-1]).sum(axis=0)
+    cycles = np.maximum(((o1[1:] > 0) & (o1[:-1] <= 0)).sum(axis=0), 1)
+    return float(np.mean(rises / cycles))
+
+
 def draw_step_responses(path: str, steps: tuple[float, ...] = (0.1, 1.0), updates: int = 30) -> None:
     import matplotlib
 
@@ -118,5 +174,105 @@ def draw_step_responses(path: str, steps: tuple[float, ...] = (0.1, 1.0), update
         mujoco_world.close()
 
 
+def draw_grf_traces(path: str, overrides: list[str] = (), seconds: float = 3.0) -> dict[str, dict]:
+    """RF's sensed GRF over `seconds` from 10 s after release, PM and PR, on both engines, with
+    PR's threshold F_t·mg/4; returns each trace's contact counts and GRF rises per cycle."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    threshold = compose(["feedback=pr", *overrides]).feedback.threshold
+    fig, axes = plt.subplots(2, 1, figsize=(8, 5), sharex=True)
+    facts = {}
+    for ax, feedback in zip(axes, ("pm", "pr")):
+        for engine, style in (("pybullet", "-"), ("mujoco", "--")):
+            counts, trace = contact_census(engine, [f"feedback={feedback}", *overrides])
+            start = trace.release + int(10 * trace.rate_hz)
+            window = slice(start, start + int(seconds * trace.rate_hz))
+            t = np.arange(window.stop - window.start) / trace.rate_hz
+            ax.plot(t, trace.grf[window, 0], style, label=engine)
+            mg = float(trace.grf[trace.release + 60:].sum(axis=1).mean())  # body weight, measured
+            facts[f"{feedback}/{engine}"] = {**counts, "grf_rises_per_cycle":
+                                             grf_rises_per_cycle(trace, threshold * mg / 4)}
+        ax.axhline(threshold * mg / 4, color="grey", lw=0.6, label="F_t·mg/4")
+        ax.set(title=f"{feedback.upper()}: RF sensed GRF", ylabel="N")
+        ax.legend(loc="upper right")
+    axes[-1].set_xlabel("s (from 10 s after release)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    return facts
+
+
+CELL_METRICS = {"success": "success", "T med (s)": "convergence_time_s",
+                "φs med": "phase_deviation", "COT": "cot", "speed (m/s)": "speed_mps",
+                "Δtrot (rad)": "target_distance_rad"}
+FINDING_METRICS = {"COT": "cot", "speed": "speed_mps", "distance to trot": "target_distance_rad"}
+
+
+def _trials(folder: str):
+    import pandas as pd
+
+    rows = pd.read_csv(f"{folder}/trials.csv")
+    return rows[rows["status"] != "error"]
+
+
+def engine_tables(folders: dict[str, str]) -> tuple[str, str]:
+    """Markdown: (1) per mechanism, scenario and engine, the cells of compare-pm-pr;
+    (2) per scenario and metric, PM vs PR on each engine (medians, Mann-Whitney p) and
+    whether the PyBullet finding (direction, significance at 0.05) holds on MuJoCo.
+    COT and speed over upright trials, T and φs over converged ones (DESIGN.md §5)."""
+    from scipy.stats import mannwhitneyu
+
+    data = {engine: _trials(folder) for engine, folder in folders.items()}
+    cells = ["| mechanism | scenario | engine | n | " + " | ".join(CELL_METRICS) + " |",
+             "|" + "---|" * (4 + len(CELL_METRICS))]
+    findings = ["| scenario | metric | " + " | ".join(f"{e}: PM / PR (p)" for e in data)
+                + " | holds on " + list(data)[-1] + " |", "|" + "---|" * (3 + len(data))]
+    scenarios = sorted(set.intersection(*(set(d["scenario"]) for d in data.values())))
+    for feedback in ("pm", "pr"):
+        for scenario in scenarios:
+            for engine, rows in data.items():
+                cell = rows[(rows["feedback"] == feedback) & (rows["scenario"] == scenario)]
+                upright, converged = cell[cell["status"] == "ok"], cell[cell["converged"] == True]  # noqa: E712
+                values = [f"{int(cell['success'].sum())}/{len(cell)}",
+                          _median(converged["convergence_time_s"]), _median(converged["phase_deviation"]),
+                          _mean_sd(upright["cot"]), _mean_sd(upright["speed_mps"]),
+                          _mean_sd(cell["target_distance_rad"])]
+                cells.append(f"| {feedback.upper()} | {scenario} | {engine} | {len(cell)} | "
+                             + " | ".join(values) + " |")
+    for scenario in scenarios:
+        for label, column in FINDING_METRICS.items():
+            verdicts, texts = [], []
+            for rows in data.values():
+                keep = rows["status"] == "ok" if column in ("cot", "speed_mps") else rows["status"].notna()
+                pm, pr = (rows[keep & (rows["feedback"] == f) & (rows["scenario"] == scenario)][column]
+                          .dropna() for f in ("pm", "pr"))
+                p = mannwhitneyu(pm, pr).pvalue if len(pm) >= 3 and len(pr) >= 3 else float("nan")
+                direction = np.sign(pm.median() - pr.median()) if len(pm) and len(pr) else 0
+                verdicts.append((direction, p < 0.05))
+                texts.append(f"{pm.median():.3g} / {pr.median():.3g} (n {len(pm)}/{len(pr)}, p {p:.2g})")
+            holds = "yes" if verdicts[0] == verdicts[-1] else "no"
+            findings.append(f"| {scenario} | {label} | " + " | ".join(texts) + f" | {holds} |")
+    return "\n".join(cells), "\n".join(findings)
+
+
+def _median(values) -> str:
+    values = values.dropna()
+    return f"{values.median():.3g}" if len(values) else "—"
+
+
+def _mean_sd(values) -> str:
+    values = values.dropna()
+    return f"{values.mean():.3g} ± {values.std():.2g}" if len(values) > 1 else _median(values)
+
+
 if __name__ == "__main__":
-    draw_step_responses(sys.argv[1] if len(sys.argv) > 1 else "docs/figures/servo_step_response.png")
+    if sys.argv[1:2] == ["table"]:  # table PYBULLET_DIR MUJOCO_DIR
+        for table in engine_tables({"pybullet": sys.argv[2], "mujoco": sys.argv[3]}):
+            print(table, end="\n\n")
+        sys.exit(0)
+    folder = sys.argv[1] if len(sys.argv) > 1 else "docs/figures"
+    draw_step_responses(f"{folder}/servo_step_response.png")
+    for name, facts in draw_grf_traces(f"{folder}/grf_engines.png").items():
+        print(name, {k: round(v, 3) for k, v in facts.items()})
