@@ -115,6 +115,8 @@ def run(
     if quick:
         overrides = QUICK + overrides
     cfg = load_saved_config(config, overrides) if config is not None else load_config(overrides)
+    if gui and cfg.sim.name != "pybullet":
+        fail(f"--gui: sim={cfg.sim.name} has no window; valid with --gui: sim=pybullet")
     try:
         folder = new_run_dir("run", out, cfg.key())
     except ResultsError as exc:
@@ -122,7 +124,7 @@ def run(
     (folder / "config.yaml").write_text(cfg.to_yaml())
     with console.status(f"trial {cfg.key()}: {cfg.feedback.name}, {cfg.scenario.name}, "
                         f"seed {cfg.seed}, {cfg.sim.duration_s:g} s"):
-        row, series = run_trial(cfg, commit=git_commit())
+        row, series = run_trial(cfg, gui=gui, commit=git_commit())
     with TrialTable(folder / "trials.csv", columns_for()) as table:
         table.add(row)
     if trace and series is not None:

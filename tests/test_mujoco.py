@@ -101,3 +101,15 @@ def test_engine_specific_keys_are_validated():
         compose(["sim=mujoco", "sim.servo_correction_per_step=2"])
     with pytest.raises(ConfigError, match="servo_correction_per_step"):
         compose(["sim.servo_correction_per_step=0.5"])  # not a PyBullet setting
+
+
+@pytest.mark.parametrize("args", [
+    ["run", "--gui", "sim=mujoco"], ["run", "sim=mujoco", "sim.servo_correction_per_step=2"],
+    ["run", "sim=mujoco", "robot.urdf=missing.urdf"], ["run", "sim=bullet3"],
+    ["bench", "sim=mujoco"],
+])
+def test_bad_engine_input_exits_2_without_traceback_or_folder(tmp_path, args):
+    out = tmp_path / "bad"
+    result = runner.invoke(app, [args[0], "--out", str(out), *args[1:]])
+    assert result.exit_code == 2 and "error:" in result.output
+    assert "Traceback" not in result.output and not out.exists()
