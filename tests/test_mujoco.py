@@ -48,6 +48,19 @@ def test_servo_step_responses_agree(worlds, joint, step):
     assert mj[-1] == pytest.approx(step, abs=0.02 * abs(step))
 
 
+def test_reported_torques_are_the_servo_rows(worlds):
+    import mujoco
+
+    world = worlds[1]
+    world.hold_in_air(0.5)
+    world.step(np.zeros((2, 4)))
+    d = world.data
+    assert np.all(d.efc_type[:12] == mujoco.mjtConstraint.mjCNSTR_EQUALITY)
+    servos = [world.model.equality(f"{leg}_{joint}").id for leg in ("RF", "RH", "LF", "LH")
+              for joint in ("hip1", "hip2", "knee")]
+    assert np.all(d.efc_id[:12] == servos)  # row i is joint i's servo, in Observation order
+
+
 def test_both_engines_measure_the_same_foot_depth(worlds):
     cfg = compose()
     motor_map = MotorMap(cfg.robot)
