@@ -195,16 +195,17 @@ class SimConfig:
 @dataclass
 class MujocoSimConfig(SimConfig):
     """SimConfig for MuJoCo, plus how PyBullet's velocity-constraint servo is emulated
-    (docs/engines.md): the fraction of the joint's speed error its servo removes per physics
-    step (PyBullet's motor removes all of it: 1)."""
+    (docs/engines.md): the rate, in 1/s, at which the servo removes the joint's speed error.
+    PyBullet's motor removes it within one step, 240/s at 240 Hz; a fixed rate keeps MuJoCo's
+    results independent of the physics rate (capped at one step)."""
 
     name: str = "mujoco"
-    servo_correction_per_step: float = 1.0
+    servo_speed_rate_per_s: float = 240.0
     foot_contacts_only: bool = True  # only the feet touch the floor (as measured in PyBullet)
 
     def __post_init__(self) -> None:
         super().__post_init__()
-        check_range(self, "servo_correction_per_step", 0.0, 1.0, low_open=True)
+        check_range(self, "servo_speed_rate_per_s", 0.0, 1e5, low_open=True)
 
 
 @dataclass

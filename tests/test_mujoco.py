@@ -110,14 +110,14 @@ def test_one_and_two_workers_give_the_same_rows(tmp_path):
 
 
 def test_engine_specific_keys_are_validated():
-    with pytest.raises(ConfigError, match="servo_correction_per_step"):
-        compose(["sim=mujoco", "sim.servo_correction_per_step=2"])
-    with pytest.raises(ConfigError, match="servo_correction_per_step"):
-        compose(["sim.servo_correction_per_step=0.5"])  # not a PyBullet setting
+    with pytest.raises(ConfigError, match="servo_speed_rate_per_s"):
+        compose(["sim=mujoco", "sim.servo_speed_rate_per_s=0"])
+    with pytest.raises(ConfigError, match="servo_speed_rate_per_s"):
+        compose(["sim.servo_speed_rate_per_s=240"])  # not a PyBullet setting
 
 
 @pytest.mark.parametrize("args", [
-    ["run", "--gui", "sim=mujoco"], ["run", "sim=mujoco", "sim.servo_correction_per_step=2"],
+    ["run", "--gui", "sim=mujoco"], ["run", "sim=mujoco", "sim.servo_speed_rate_per_s=0"],
     ["run", "sim=mujoco", "robot.urdf=missing.urdf"], ["run", "sim=bullet3"],
     ["bench", "sim=mujoco"],
 ])

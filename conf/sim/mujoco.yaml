@@ -9,5 +9,5 @@ hold_updates: 270           # n0: held in the air, CPGs in phase, then released
 duration_s: 40.0            # after release
 cpg_jitter: 0.02            # std of a seeded perturbation of each CPG's initial outputs
 release_jitter_m: 0.0       # seeded extra drop height, uniform in [0, this]
-servo_correction_per_step: 1.0  # share of the joint speed error the servo removes per step (PyBullet: 1)
+servo_speed_rate_per_s: 240.0  # 1/s the servo removes a speed error at (PyBullet: within one step)
 foot_contacts_only: true    # PyBullet's trials touch the floor with the feet only

@@ -10,7 +10,10 @@ what PyBullet does with the same config (measured; docs/engines.md):
   kp·(q*-q)/dt + (1-kd)·q̇, with kp = servo_gain_per_s·dt, i.e. the target speed is
   servo_gain_per_s·(q*-q) - (kd-1)·q̇, then clamps the speed to maxJointVelocity. Here it is a
   constraint too: a joint equality q = target whose reference acceleration
-  -b (kd q̇ + gain (q - target)), b = 1/dt, asks for the same speed within one step. A
+  -b (kd q̇ + gain (q - target)), b = sim.servo_speed_rate_per_s = 240/s, asks for the same
+  speed within one step at 240 Hz (b fixed in 1/s, not per step: with b = 1/dt, PM's gait
+  turned into a backward pace from 480 Hz physics up; with 240/s, 480 and 960 Hz give the
+  240 Hz result). A
   MuJoCo actuator cannot do this: a stiff one saturates at 4.1 N·m on the 0.17 g·m² shank
   and its clamped force, applied explicitly, overshoots by ~100 rad/s per step. The
   constraint has no force limit (PyBullet's binds in under 0.2 % of a trial's samples). The
@@ -60,7 +63,8 @@ def build_model(robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig
     spec.option.integrator = mujoco.mjtIntegrator.mjINT_EULER  # semi-implicit; no damping to treat
     spec.option.jacobian = mujoco.mjtJacobian.mjJAC_DENSE  # 18 dofs: dense is ~8 % faster
     spec.option.iterations = sim.solver_iterations
-    servo_scale = getattr(sim, "servo_correction_per_step", MujocoSimConfig.servo_correction_per_step)
+    rate = min(getattr(sim, "servo_speed_rate_per_s", MujocoSimConfig.servo_speed_rate_per_s),
+               1.0 / spec.option.timestep)  # at most one step's worth: faster would overshoot
     feet_only = getattr(sim, "foot_contacts_only", MujocoSimConfig.foot_contacts_only)
     names = {j.name for j in spec.joints}
     missing = [f"{leg}_{j}" for leg in LEGS for j in JOINTS_PER_LEG if f"{leg}_{j}" not in names]
@@ -99,15 +103,14 @@ def build_model(robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig
         spec.add_sensor(name=f"{leg}_grf", type=mujoco.mjtSensor.mjSENS_TOUCH,
                         objtype=mujoco.mjtObj.mjOBJ_SITE, objname=f"{leg}_foot")
     # the servo: one joint equality per joint whose target (eq_data[0]) is set every update
-    # and whose reference acceleration -b (q̇ + gain (q - target)), b = 1/dt, demands the
-    # joint speed gain·(target - q) within one step, as PyBullet's motor constraint does
-    rate = 1.0 / spec.option.timestep
+    # and whose reference acceleration -b (kd q̇ + gain (q - target)), b = `rate`, demands the
+    # joint speed gain·(target - q): within one step at 240 Hz, as PyBullet's motor does
     for leg in LEGS:
         for joint in JOINTS_PER_LEG:
             name = f"{leg}_{joint}"
             spec.add_equality(name=name, type=mujoco.mjtEq.mjEQ_JOINT, objtype=mujoco.mjtObj.mjOBJ_JOINT,
-                              name1=name, solref=[-rate * robot.servo_gain_per_s * servo_scale,
-                                                  -rate * robot.velocity_gain * servo_scale],
+                              name1=name, solref=[-rate * robot.servo_gain_per_s,
+                                                  -rate * robot.velocity_gain],
                               solimp=[SERVO_IMPEDANCE, SERVO_IMPEDANCE, 0.001, 0.5, 2.0])
     spec.worldbody.add_body(name="holder", mocap=True)
     spec.add_equality(name="hold", type=mujoco.mjtEq.mjEQ_WELD, objtype=mujoco.mjtObj.mjOBJ_BODY,
