@@ -29,8 +29,8 @@ PAPER_STUDY_TRIALS = 765  # Fig. 4 (390 trials), Fig. 5 (255), Fig. 7-9 (120): 1
 def raw_steps_per_s(cfg: ExperimentConfig, steps: int = 2400) -> float:
     import numpy as np
 
-    from cpgexp.motor_map import MotorMap
-    from cpgexp.trial import world_class
+    from cpgexp.quadruped.motor_map import MotorMap
+    from cpgexp.quadruped.trial import world_class
 
     world = world_class(cfg.sim.name)(cfg.robot, cfg.scenario, cfg.sim)
     try:

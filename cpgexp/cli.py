@@ -15,7 +15,8 @@ import typer
 from rich.console import Console
 from rich.table import Table
 
-from cpgexp.config import ConfigError, ExperimentConfig, compose, resolve_path
+from cpgexp.config import ConfigError, ExperimentConfig, compose
+from cpgexp.resources import conf_dir, resolve_path
 from cpgexp.results import ResultsError, TrialTable, columns_for, git_commit, new_run_dir
 
 app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
@@ -89,10 +90,12 @@ def metrics_table(row: dict, title: str) -> Table:
     table = Table(title=title, show_header=True, header_style="bold")
     table.add_column("metric")
     table.add_column("value", justify="right")
-    for key in ("status", "error", "converged", "convergence_time_s", "success", "gait", "phi12",
-                "phi13", "phi14", "target_distance_rad", "phase_deviation", "cot", "distance_m",
+    for key in ("status", "error", "metrics_profile", "converged", "not_converged_why",
+                "convergence_time_s", "success", "gait", "phi12", "phi13", "phi14",
+                "target_distance_rad", "gait_load", "load_phase_RH", "load_phase_LF",
+                "load_phase_LH", "load_coherence", "phase_deviation", "cot", "distance_m",
                 "forward_m", "speed_mps", "wall_s"):
-        if key == "error" and not row.get(key):
+        if key in ("error", "not_converged_why") and not row.get(key):
             continue
         table.add_row(key, _fmt(row.get(key, "")))
     return table
@@ -109,7 +112,7 @@ def run(
                                           help="re-run a saved config.yaml exactly (no overrides)"),
 ) -> None:
     """Run one trial, print its metrics and write trials.csv + config.yaml."""
-    from cpgexp.trial import run_trial
+    from cpgexp.quadruped.trial import run_trial
 
     overrides = list(overrides or [])
     if quick:
@@ -147,9 +150,7 @@ def _study_preset(overrides: list[str]) -> tuple[list[str], int | None]:
     """Expand a `study=NAME` pseudo-override into the preset's overrides and trial count."""
     from omegaconf import OmegaConf
 
-    from cpgexp.config import CONF_DIR
-
-    presets = sorted(p.stem for p in (CONF_DIR / "study").glob("*.yaml"))
+    presets = sorted(p.stem for p in (conf_dir() / "study").glob("*.yaml"))
     chosen = [o for o in overrides if o.startswith("study=")]
     rest = [o for o in overrides if not o.startswith("study=")]
     if not chosen:
@@ -157,7 +158,7 @@ def _study_preset(overrides: list[str]) -> tuple[list[str], int | None]:
     name = chosen[-1].split("=", 1)[1]
     if name not in presets:
         fail(f"study={name!r} is unknown; valid: {', '.join(presets)}")
-    preset = OmegaConf.load(CONF_DIR / "study" / f"{name}.yaml")
+    preset = OmegaConf.load(conf_dir() / "study" / f"{name}.yaml")
     return list(preset.overrides) + rest, int(preset.trials)
 
 
@@ -391,8 +392,8 @@ def bench(overrides: Optional[list[str]] = OverridesArg, out: Optional[Path] = O
 
 
 LEARNERS = {  # learner -> (module, the robot it learns on)
-    "cpg_actor_critic": ("cpgexp.learning.cpg_actor_critic", "looper"),
-    "nnrl": ("cpgexp.learning.nnrl", "biped3"),
+    "cpg_actor_critic": ("cpgexp.looper.cpg_actor_critic", "looper"),
+    "nnrl": ("cpgexp.biped3.nnrl", "biped3"),
 }
 
 

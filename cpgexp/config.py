@@ -13,14 +13,13 @@ import dataclasses
 import hashlib
 import json
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any, Optional
 
 from omegaconf import DictConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
-REPO_ROOT = Path(__file__).resolve().parents[1]
-CONF_DIR = REPO_ROOT / "conf"
+from cpgexp.resources import conf_dir
+
 LEGS = ("RF", "RH", "LF", "LH")
 
 
@@ -50,7 +49,7 @@ class QuadrupedConfig:
     """Lilibot-like quadruped and its motor mapping θ = α o + β (eq. 3), radians.
 
     With `stance_phase_deg` set, the map is designed from the foot path instead (stance
-    centred at that CPG phase, `stride_m`, `lift_m`, `stance_depth_m`; cpgexp.gait_design)
+    centred at that CPG phase, `stride_m`, `lift_m`, `stance_depth_m`; cpgexp.quadruped.gait_design)
     and the explicit gains and offsets are not used.
     """
 
@@ -77,6 +76,7 @@ class QuadrupedConfig:
     foot_stiffness_n_m: float = 0.0
     foot_damping_n_s_m: float = 0.0
     grf_filter: float = 1.0
+    grf_sensing: str = "normal"  # normal: contact normal force; magnitude: |force vector|
     release_height_m: float = 0.02
 
     def __post_init__(self) -> None:
@@ -93,6 +93,9 @@ class QuadrupedConfig:
         check_range(self, "foot_stiffness_n_m", 0.0, 1e7)
         check_range(self, "foot_damping_n_s_m", 0.0, 1e5)
         check_range(self, "grf_filter", 0.0, 1.0, low_open=True)
+        if self.grf_sensing not in ("normal", "magnitude"):
+            raise ConfigError(f"robot.grf_sensing={self.grf_sensing!r} is unknown; "
+                              "valid: normal, magnitude")
         if (self.foot_stiffness_n_m > 0) != (self.foot_damping_n_s_m > 0):
             raise ConfigError("robot.foot_stiffness_n_m and robot.foot_damping_n_s_m go together: "
                               "set both > 0 (a compliant foot pad) or both 0 (rigid contact)")
@@ -210,33 +213,47 @@ class MujocoSimConfig(SimConfig):
 
 @dataclass
 class MetricsConfig:
-    window: int = 50
-    threshold: float = 0.7
-    printed_std: bool = False
-    target_gait: str = "trot"
-    success_tolerance_rad: float = 0.6
-    last_s: float = 5.0
+    """How T, φ^std, φ^s, success and the load-phase gait are measured (docs/metrics.md)."""
+
+    profile: str = "authors"  # authors | raw | printed
+    convergence: str = "std"  # std: φ^std crossing (eq. 15); distance: authors' method 2
+    window: int = 51  # samples of the trailing φ^std window (the authors' idx-50..idx)
+    threshold: float = 0.7  # φ_t^std of eq. 15
+    distance_threshold_rad: float = 1.4  # method 2's distance to the target gait
+    target_gait: str = "trot"  # trot | pace | bound | pronk
+    success_time_s: float = 20.0  # success needs T below this (the authors' rule)
+    success_tolerance_rad: float = 1.4  # and the last-seconds mean φ this close to the target
+    last_s: float = 5.0  # the phase differences are averaged over the last seconds
+    load_last_s: float = 20.0  # the load phases use the last seconds
+    load_tolerance_cycles: float = 0.1  # gait_load: per-leg distance to a reference gait
 
     def __post_init__(self) -> None:
-        from cpgexp.metrics import GAITS
+        from cpgexp.metrics import CONVERGENCE_METHODS, GAITS, PROFILES
 
+        for key, valid in (("profile", PROFILES), ("convergence", CONVERGENCE_METHODS),
+                           ("target_gait", tuple(GAITS))):
+            if getattr(self, key) not in valid:
+                raise ConfigError(f"metrics.{key}={getattr(self, key)!r} is unknown; "
+                                  f"valid: {', '.join(valid)}")
         check_range(self, "window", 2, 100000)
         check_range(self, "threshold", 0.0, 10.0, low_open=True)
+        check_range(self, "distance_threshold_rad", 0.0, 6.0, low_open=True)
+        check_range(self, "success_time_s", 0.0, 3600.0, low_open=True)
+        check_range(self, "success_tolerance_rad", 0.0, 6.0, low_open=True)
         check_range(self, "last_s", 0.0, 3600.0, low_open=True)
-        if self.target_gait not in GAITS:
-            raise ConfigError(f"metrics.target_gait={self.target_gait!r} is unknown; "
-                              f"valid: {', '.join(GAITS)}")
+        check_range(self, "load_last_s", 0.0, 3600.0, low_open=True)
+        check_range(self, "load_tolerance_cycles", 0.0, 0.5, low_open=True)
 
 
 def _learner_schemas() -> dict[str, type]:
     schemas: dict[str, type] = {"none": NoLearnerConfig}
     try:
-        from cpgexp.learning.cpg_actor_critic import CpgActorCriticConfig
+        from cpgexp.looper.cpg_actor_critic import CpgActorCriticConfig
         schemas["cpg_actor_critic"] = CpgActorCriticConfig
     except ImportError:
         pass
     try:
-        from cpgexp.learning.nnrl import NnrlConfig
+        from cpgexp.biped3.nnrl import NnrlConfig
         schemas["nnrl"] = NnrlConfig
     except ImportError:
         pass
@@ -246,12 +263,12 @@ def _learner_schemas() -> dict[str, type]:
 def _robot_schemas() -> dict[str, type]:
     schemas: dict[str, type] = {"quadruped": QuadrupedConfig}
     try:
-        from cpgexp.robots.looper import LooperConfig
+        from cpgexp.looper.world import LooperConfig
         schemas["looper"] = LooperConfig
     except ImportError:
         pass
     try:
-        from cpgexp.robots.biped3 import Biped3Config
+        from cpgexp.biped3.world import Biped3Config
         schemas["biped3"] = Biped3Config
     except ImportError:
         pass
@@ -358,17 +375,9 @@ def compose(overrides: list[str] | tuple[str, ...] = ()) -> ExperimentConfig:
     from hydra.errors import HydraException
     from omegaconf.errors import OmegaConfBaseException as OmegaError
 
-    if not CONF_DIR.is_dir():
-        raise ConfigError(f"config folder not found: {CONF_DIR}")
     try:
-        with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
+        with initialize_config_dir(config_dir=str(conf_dir()), version_base="1.3"):
             raw = hydra_compose(config_name="config", overrides=list(overrides))
     except (HydraException, OmegaError) as exc:
         raise ConfigError(_one_line(exc)) from None
     return from_dict(OmegaConf.to_container(raw, resolve=True))
-
-
-def resolve_path(path: str) -> Path:
-    """A config path relative to the repository root (absolute paths pass through)."""
-    p = Path(path)
-    return p if p.is_absolute() else REPO_ROOT / p

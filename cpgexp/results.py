@@ -9,14 +9,17 @@ import time
 from pathlib import Path
 from typing import Iterable
 
-from cpgexp.config import REPO_ROOT
+from cpgexp.resources import source_checkout
 
 CORE_COLUMNS = [
     "study", "trial_key", "seed", "robot", "cpg", "feedback", "feedback_param", "scenario",
     "status", "error", "converged", "convergence_time_s", "success", "phase_deviation", "cot",
     "distance_m", "speed_mps", "phi12", "phi13", "phi14", "gait", "wall_s", "version", "commit",
 ]
-EXTRA_COLUMNS = ["forward_m", "target_distance_rad", "grf_RF", "grf_RH", "grf_LF", "grf_LH"]
+EXTRA_COLUMNS = ["metrics_profile", "not_converged_why", "touch_s", "orbit_offset_max",
+                 "forward_m", "target_distance_rad", "cpg_period_s", "load_phase_RH",
+                 "load_phase_LF", "load_phase_LH", "load_coherence", "gait_load",
+                 "grf_RF", "grf_RH", "grf_LF", "grf_LH"]
 RESULT_FILES = ("trials.csv", "config.yaml", "summary.csv")
 
 
@@ -25,8 +28,11 @@ class ResultsError(ValueError):
 
 
 def git_commit() -> str:
+    checkout = source_checkout()
+    if checkout is None:
+        return ""
     try:
-        out = subprocess.run(["git", "-C", str(REPO_ROOT), "rev-parse", "--short", "HEAD"],
+        out = subprocess.run(["git", "-C", str(checkout), "rev-parse", "--short", "HEAD"],
                              capture_output=True, text=True, timeout=5)
         return out.stdout.strip() if out.returncode == 0 else ""
     except (OSError, subprocess.SubprocessError):

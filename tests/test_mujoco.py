@@ -10,8 +10,8 @@ from cpgexp.cli import app
 from cpgexp.config import ConfigError, compose
 from cpgexp.engines.crosscheck import _worlds, mujoco_properties, pybullet_properties, step_response
 from cpgexp.engines.mujoco import MujocoQuadrupedWorld
-from cpgexp.motor_map import MotorMap
-from cpgexp.trial import run_trial, simulate
+from cpgexp.quadruped.motor_map import MotorMap
+from cpgexp.quadruped.trial import run_trial, simulate
 
 runner = CliRunner()
 
@@ -126,3 +126,13 @@ def test_bad_engine_input_exits_2_without_traceback_or_folder(tmp_path, args):
     result = runner.invoke(app, [args[0], "--out", str(out), *args[1:]])
     assert result.exit_code == 2 and "error:" in result.output
     assert "Traceback" not in result.output and not out.exists()
+
+
+def test_force_magnitude_sensing_reads_at_least_the_normal_force():
+    runs = {}
+    for sensing in ("normal", "magnitude"):
+        cfg = compose(["sim=mujoco", "feedback=none", "sim.duration_s=2", "sim.hold_updates=30",
+                       f"robot.grf_sensing={sensing}"])
+        runs[sensing] = simulate(cfg)[0].contact_force
+    assert np.all(runs["magnitude"] >= runs["normal"] - 1e-9)
+    assert runs["magnitude"].sum() > 1.01 * runs["normal"].sum()  # friction adds to the norm

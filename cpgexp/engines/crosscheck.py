@@ -14,12 +14,12 @@ import sys
 import numpy as np
 
 from cpgexp.config import LEGS, compose
-from cpgexp.robots.quadruped import JOINTS_PER_LEG
+from cpgexp.engines.pybullet import JOINTS_PER_LEG
 
 
 def _worlds(overrides: list[str] = ()) -> tuple:
     from cpgexp.engines.mujoco import MujocoQuadrupedWorld
-    from cpgexp.robots.quadruped import QuadrupedWorld
+    from cpgexp.engines.pybullet import QuadrupedWorld
 
     pb, mj = compose(["sim=pybullet", *overrides]), compose(["sim=mujoco", *overrides])
     return (QuadrupedWorld(pb.robot, pb.scenario, pb.sim),
@@ -102,7 +102,7 @@ def contact_census(engine: str, overrides: list[str] = ()) -> tuple[dict[str, fl
     """One trial on `engine`, counting at each update's last substep the contact points of
     each foot with the floor and those of any other part of the robot; returns the counts
     (means per update after release) and the trial's trace."""
-    from cpgexp import trial
+    from cpgexp.quadruped import trial
 
     base = trial.world_class(engine)
     counts: list[tuple[int, int]] = []

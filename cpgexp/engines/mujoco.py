@@ -29,7 +29,8 @@ what PyBullet does with the same config (measured; docs/engines.md):
   is foot_friction², as set here.
 - Foot depth (drop height, fall threshold) is measured as PyBullet measures it, from its
   axis-aligned box of the rotated foot, so both engines run the same protocol.
-- GRF. A touch sensor per foot (normal contact force), averaged over the substeps.
+- GRF. A touch sensor per foot (normal contact force), or with robot.grf_sensing=magnitude
+  the norm of each foot contact's force vector, averaged over the substeps.
 """
 
 from __future__ import annotations
@@ -39,8 +40,9 @@ import math
 import mujoco
 import numpy as np
 
-from cpgexp.config import LEGS, MujocoSimConfig, QuadrupedConfig, ScenarioConfig, SimConfig, resolve_path
-from cpgexp.robots.quadruped import GRAVITY, JOINTS_PER_LEG, Observation
+from cpgexp.config import LEGS, MujocoSimConfig, QuadrupedConfig, ScenarioConfig, SimConfig
+from cpgexp.engines.pybullet import GRAVITY, JOINTS_PER_LEG, Observation
+from cpgexp.resources import resolve_path
 
 PAYLOAD_SIZE_M = np.array([0.08, 0.10, 0.03])  # the S4 box, as in the PyBullet world
 BODY_HALF_HEIGHT_M = 0.025
@@ -142,7 +144,7 @@ def rpy_from_quat(wxyz: np.ndarray) -> np.ndarray:
 
 
 class MujocoQuadrupedWorld:
-    """The QuadrupedWorld contract (cpgexp.robots.quadruped) on MuJoCo."""
+    """The QuadrupedWorld contract (cpgexp.engines.pybullet) on MuJoCo."""
 
     def __init__(self, robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig,
                  gui: bool = False) -> None:
@@ -158,6 +160,12 @@ class MujocoQuadrupedWorld:
         self._servos = _index([m.equality(n).id for n in names])
         self._grf = _index([m.sensor_adr[m.sensor(f"{leg}_grf").id] for leg in LEGS])
         self._feet = np.array([m.site(f"{leg}_foot").id for leg in LEGS])
+        self._force_magnitude = robot.grf_sensing == "magnitude"
+        self._leg_of_geom = np.full(m.ngeom, -1)
+        for leg, site in enumerate(self._feet):
+            foot_body = m.site_bodyid[site]
+            self._leg_of_geom[[g for g in range(m.ngeom) if m.geom_bodyid[g] == foot_body]] = leg
+        self._wrench = np.zeros(6)
         self._foot_radius = float(m.site_size[self._feet[0], 0]) / 1.5
         self._hold = m.equality("hold").id
         payload = m.body("payload").id if scenario.payload_kg > 0 else -1
@@ -220,14 +228,14 @@ class MujocoQuadrupedWorld:
         substeps = self.sim.physics_substeps
         if self.sim.grf_every_substep:
             mujoco.mj_step(m, d)
-            grf = d.sensordata[self._grf].copy()
+            grf = self._foot_forces()
             for _ in range(substeps - 1):
                 mujoco.mj_step(m, d)
-                grf += d.sensordata[self._grf]
+                grf += self._foot_forces()
             grf /= substeps
         else:
             mujoco.mj_step(m, d, substeps)
-            grf = d.sensordata[self._grf].copy()
+            grf = self._foot_forces()
         return Observation(
             grf=grf,
             joint_torque=d.efc_force[self._servos].copy(),  # servo rows come first
@@ -235,6 +243,21 @@ class MujocoQuadrupedWorld:
             base_position=d.qpos[0:3].copy(),
             base_rpy=rpy_from_quat(d.qpos[3:7]),
         )
+
+    def _foot_forces(self) -> np.ndarray:
+        """Per leg, the foot's normal contact force (its touch sensor), or with
+        robot.grf_sensing=magnitude the norm of each contact's force vector, summed."""
+        d = self.data
+        if not self._force_magnitude:
+            return d.sensordata[self._grf].copy()
+        forces = np.zeros(len(LEGS))
+        for i in range(d.ncon):
+            contact = d.contact[i]
+            leg = max(self._leg_of_geom[contact.geom1], self._leg_of_geom[contact.geom2])
+            if leg >= 0:
+                mujoco.mj_contactForce(self.model, d, i, self._wrench)
+                forces[leg] += math.sqrt(self._wrench[0] ** 2 + self._wrench[1] ** 2 + self._wrench[2] ** 2)
+        return forces
 
     def foot_depth(self, hip2_knee: np.ndarray) -> float:
         """Depth of the lowest foot below the base origin in a pose (2, K), body level."""
