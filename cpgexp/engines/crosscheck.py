@@ -206,7 +206,7 @@ def draw_grf_traces(path: str, overrides: list[str] = (), seconds: float = 3.0) 
 
 CELL_METRICS = {"success": "success", "T med (s)": "convergence_time_s",
                 "φs med": "phase_deviation", "COT": "cot", "speed (m/s)": "speed_mps",
-                "Δtrot (rad)": "target_distance_rad"}
+                "Δtrot (rad)": "target_distance_rad", "gait_load": "gait_load"}
 FINDING_METRICS = {"COT": "cot", "speed": "speed_mps", "distance to trot": "target_distance_rad"}
 
 
@@ -219,10 +219,11 @@ def _trials(folder: str):
 
 def engine_tables(folders: dict[str, str]) -> tuple[str, str]:
     """Markdown: (1) per mechanism, scenario and engine, the cells of compare-pm-pr;
-    (2) per scenario and metric, PM vs PR on each engine (medians, Mann-Whitney p) and
+    (2) per scenario and metric, PM vs PR on each engine (success counts with Fisher's
+    exact p; medians with Mann-Whitney p) and
     whether the PyBullet finding (direction, significance at 0.05) holds on MuJoCo.
     COT and speed over upright trials, T and φs over converged ones (DESIGN.md §5)."""
-    from scipy.stats import mannwhitneyu
+    from scipy.stats import fisher_exact, mannwhitneyu
 
     data = {engine: _trials(folder) for engine, folder in folders.items()}
     cells = ["| mechanism | scenario | engine | n | " + " | ".join(CELL_METRICS) + " |",
@@ -238,10 +239,21 @@ def engine_tables(folders: dict[str, str]) -> tuple[str, str]:
                 values = [f"{int(cell['success'].sum())}/{len(cell)}",
                           _median(converged["convergence_time_s"]), _median(converged["phase_deviation"]),
                           _mean_sd(upright["cot"]), _mean_sd(upright["speed_mps"]),
-                          _mean_sd(cell["target_distance_rad"])]
+                          _mean_sd(cell["target_distance_rad"]), _counts(cell.get("gait_load"))]
                 cells.append(f"| {feedback.upper()} | {scenario} | {engine} | {len(cell)} | "
                              + " | ".join(values) + " |")
     for scenario in scenarios:
+        verdicts, texts = [], []
+        for rows in data.values():  # success: PM's and PR's counts, Fisher's exact test
+            wins = [rows[(rows["feedback"] == f) & (rows["scenario"] == scenario)]["success"]
+                    for f in ("pm", "pr")]
+            table = [[int(w.sum()), int(len(w) - w.sum())] for w in wins]
+            p = fisher_exact(table).pvalue
+            verdicts.append((np.sign(table[0][0] / max(len(wins[0]), 1) - table[1][0] / max(len(wins[1]), 1)),
+                             p < 0.05))
+            texts.append(f"{table[0][0]}/{len(wins[0])} / {table[1][0]}/{len(wins[1])} (p {p:.2g})")
+        findings.append(f"| {scenario} | success | " + " | ".join(texts)
+                        + f" | {'yes' if verdicts[0] == verdicts[-1] else 'no'} |")
         for label, column in FINDING_METRICS.items():
             verdicts, texts = [], []
             for rows in data.values():
@@ -255,6 +267,13 @@ def engine_tables(folders: dict[str, str]) -> tuple[str, str]:
             holds = "yes" if verdicts[0] == verdicts[-1] else "no"
             findings.append(f"| {scenario} | {label} | " + " | ".join(texts) + f" | {holds} |")
     return "\n".join(cells), "\n".join(findings)
+
+
+def _counts(values) -> str:
+    """The most common labels and their counts, e.g. 'trot 12, none 3'."""
+    if values is None:
+        return "—"
+    return ", ".join(f"{label} {n}" for label, n in values.fillna("—").value_counts().items())
 
 
 def _median(values) -> str:
