@@ -12,7 +12,7 @@ what PyBullet does with the same config (measured; docs/engines.md):
   constraint too: a joint equality q = target whose reference acceleration
   -b (kd q̇ + gain (q - target)), b = sim.servo_speed_rate_per_s = 240/s, asks for the same
   speed within one step at 240 Hz (b fixed in 1/s, not per step: with b = 1/dt, PM's gait
-  turned into a backward pace from 480 Hz physics up; with 240/s, 480 and 960 Hz give the
+  turned into a backward bound from 480 Hz physics up; with 240/s, 480 and 960 Hz give the
   240 Hz result). A
   MuJoCo actuator cannot do this: a stiff one saturates at 4.1 N·m on the 0.17 g·m² shank
   and its clamped force, applied explicitly, overshoots by ~100 rad/s per step. The
