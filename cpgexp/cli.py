@@ -114,6 +114,8 @@ def run(
     if quick:
         overrides = QUICK + overrides
     cfg = load_saved_config(config, overrides) if config is not None else load_config(overrides)
+    if gui and cfg.sim.name != "pybullet":
+        fail(f"--gui: sim={cfg.sim.name} has no window; valid with --gui: sim=pybullet")
     with refusals():
         check_trial_robot(cfg.to_dict(), "run")
         with console.status(f"trial {cfg.key()}: {cfg.feedback.name}, {cfg.scenario.name}, "
@@ -267,11 +269,16 @@ def bench(overrides: Optional[list[str]] = OverridesArg, out: Optional[Path] = O
           trials: int = typer.Option(6, "--trials", help="full trials per worker for the scaling figures"),
           memory_trials: int = typer.Option(200, "--memory-trials",
                                             help="consecutive trials for the RSS growth figure")) -> None:
-    """Throughput, scaling and memory of the default trial; writes bench.csv (metric,value)."""
-    from cpgexp.bench import run_bench, write_bench
+    """Throughput, scaling and memory of the default trial on each engine, side by side;
+    writes bench.csv (metric, one column per engine, and MuJoCo over PyBullet)."""
+    from cpgexp.bench import ENGINES, RATIO, bench_rows, run_bench, write_bench
 
     if trials < 1 or memory_trials < 1:
         fail(f"--trials {trials} / --memory-trials {memory_trials}: must be at least 1")
+    picked = [o for o in (overrides or []) if o.startswith("sim=")]
+    if picked:
+        fail(f"{picked[0]}: bench runs every engine ({', '.join(ENGINES)}) side by side; "
+             "drop the sim= override")
     cfg = load_config(overrides)
     with refusals():
         check_trial_robot(cfg.to_dict(), "bench")
@@ -285,9 +292,11 @@ def bench(overrides: Optional[list[str]] = OverridesArg, out: Optional[Path] = O
     path = write_bench(folder, figures)
     table = Table(title="cpgexp bench", header_style="bold")
     table.add_column("metric")
-    table.add_column("value", justify="right")
-    for metric, value in figures.items():
-        table.add_row(metric, f"{value:.4g}")
+    for column in (*ENGINES, RATIO):
+        table.add_column(column, justify="right")
+    for metric, values in bench_rows(figures):
+        table.add_row(metric, *(f"{v:.4g}" for v in values),
+                      f"{values[1] / values[0]:.3g}" if values[0] else "")
     console.print(table)
     console.print(f"results: {path}")
 

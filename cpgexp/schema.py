@@ -202,6 +202,22 @@ class SimConfig:
 
 
 @dataclass
+class MujocoSimConfig(SimConfig):
+    """SimConfig for MuJoCo, plus how PyBullet's velocity-constraint servo is emulated
+    (docs/engines.md): the rate, in 1/s, at which the servo removes the joint's speed error.
+    PyBullet's motor removes it within one step, 240/s at 240 Hz; a fixed rate keeps MuJoCo's
+    results independent of the physics rate (capped at one step)."""
+
+    name: str = "mujoco"
+    servo_speed_rate_per_s: float = 240.0
+    foot_contacts_only: bool = True  # only the feet touch the floor (as measured in PyBullet)
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        check_range(self, "servo_speed_rate_per_s", 0.0, 1e5, low_open=True)
+
+
+@dataclass
 class MetricsConfig:
     """How T, φ^std, φ^s, success and the load-phase gait are measured (docs/metrics.md).
     profile, convergence and target_gait are checked against cpgexp.metrics by config."""
@@ -452,7 +468,7 @@ SCHEMAS: dict[str, dict[str, type]] = {
     "cpg": {"so2": SO2Config},
     "feedback": {"pm": PhaseModulationConfig, "pr": PhaseResetConfig, "none": NoFeedbackConfig},
     "scenario": {name: ScenarioConfig for name in ("normal", "noise", "damage", "load")},
-    "sim": {"pybullet": SimConfig},
+    "sim": {"pybullet": SimConfig, "mujoco": MujocoSimConfig},
     "learner": {"none": NoLearnerConfig, "cpg_actor_critic": CpgActorCriticConfig,
                 "nnrl": NnrlConfig},
 }
