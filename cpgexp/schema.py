@@ -53,11 +53,11 @@ class QuadrupedConfig:
     name: str = "quadruped"
     urdf: str = "urdf/quadruped.urdf"
     hip1_rad: float = 0.0
-    # -135: the middle of the region where PM self-organises its trot-like gait
-    # (docs/gait-emergence.md)
-    stance_phase_deg: Optional[float] = -135.0
-    stride_m: float = 0.047           # fore-aft foot travel
-    lift_m: float = 0.02              # foot lift (difference of depths, stance centre vs swing)
+    # -150 with small steps: inside the region where PM (γ 0.2-0.36) and PR (F_t = 0.64)
+    # both self-organise a trot (docs/gait-emergence.md)
+    stance_phase_deg: Optional[float] = -150.0
+    stride_m: float = 0.03            # fore-aft foot travel
+    lift_m: float = 0.006             # foot lift (difference of depths, stance centre vs swing)
     stance_depth_m: float = 0.134     # hip-to-foot depth at mid-stance
     front_hip2_gain: float = -0.142
     front_hip2_offset: float = 0.448
@@ -79,7 +79,9 @@ class QuadrupedConfig:
     # critical for a leg's share of the body mass
     foot_stiffness_n_m: float = 10000.0
     foot_damping_n_s_m: float = 150.0
-    grf_filter: float = 0.6           # GRF low-pass weight of the new sample, as the authors'
+    # GRF low-pass y = w x + (1 - w) y' (time constant 75 ms at 60 Hz). The authors used 0.6;
+    # 0.2 keeps one rise per stance, which PR needs (docs/gait-emergence.md)
+    grf_filter: float = 0.2
     grf_sensing: str = "normal"       # normal: contact normal force; magnitude: |force vector|
     release_height_m: float = 0.01    # clearance of the lowest foot when dropped
 
