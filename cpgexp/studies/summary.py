@@ -36,6 +36,8 @@ def _per_group(trials: pd.DataFrame, swept: list[str]) -> pd.DataFrame:
     over the trials it is defined on (metric_rows)."""
     groups = GROUP_COLUMNS + [k for k in swept if k not in GROUP_COLUMNS]
     rows = []
+    if "trial_key" in trials:  # sums in a fixed order: a byte-stable summary
+        trials = trials.sort_values("trial_key")
     for key, group in trials.groupby(groups, dropna=False, sort=True):
         success = _truthy(group["success"])
         row = dict(zip(groups, key if isinstance(key, tuple) else (key,)))
@@ -49,6 +51,10 @@ def _per_group(trials: pd.DataFrame, swept: list[str]) -> pd.DataFrame:
             row.update(_stats(metric_rows(group, metric)[metric], prefix))
         # how far every finished trial ended from the target gait: informative when none succeed
         row.update(_stats(group["target_distance_rad"], "target_distance"))
+        if "gait_load" in group:  # the load-phase gait, independent of the CPG metric
+            row["n_load_trot"] = int((group["gait_load"] == "trot").sum())
+            row.update(_stats(group["load_coherence"], "load_coherence"))
+            row.update(_stats(group["orbit_offset_max"], "orbit_offset"))
         rows.append(row)
     return pd.DataFrame(rows)
 
