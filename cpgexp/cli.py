@@ -225,17 +225,110 @@ def compare_pm_pr(overrides: Optional[list[str]] = OverridesArg, trials: Optiona
                   out: Optional[Path] = OutOpt, resume: Optional[Path] = ResumeOpt,
                   quick: bool = QuickOpt) -> None:
     """The paper's study: PM (γ=0.36) vs PR (F_t=0.64) in S1-S4 (Fig. 7-11)."""
-    grid = ["feedback=pm,pr", "scenario=normal,noise,damage,load"]
-    run_study("compare-pm-pr", grid + list(overrides or []), trials, jobs, executor, out, resume,
-              quick)
+    run_study("compare-pm-pr", ["study=pm_vs_pr"] + list(overrides or []), trials, jobs, executor,
+              out, resume, quick)
+
+
+ClaimsOpt = typer.Option(None, "--claims", help="a claims file instead of conf/paper/<paper>.yaml")
 
 
 @app.command()
-def report(folder: Path = typer.Argument(..., help="a results folder of sweep/compare-pm-pr")) -> None:
-    """Redraw summary.csv and every figure of a results folder from its CSVs alone."""
+def report(folder: Path = typer.Argument(..., help="a results folder of sweep/compare-pm-pr/reproduce"),
+           claims: Optional[Path] = ClaimsOpt) -> None:
+    """Redraw summary.csv and every figure of a results folder from its CSVs alone; on a
+    reproduction folder, re-judge the claims (from the claims file as it is now) into report.md."""
+    from cpgexp.reproduce import REPRODUCE_FILE, report_reproduction
+
     with refusals():
-        summary, figures, swept = report_study(folder)
-    print_summary(summary, figures, swept, folder)
+        if (folder / REPRODUCE_FILE).is_file():
+            path, results = report_reproduction(folder, claims)
+        elif claims is not None:
+            fail(f"--claims applies to a reproduction folder; {folder} has no {REPRODUCE_FILE}")
+        else:
+            summary, figures, swept = report_study(folder)
+    if (folder / REPRODUCE_FILE).is_file():
+        print_verdicts(results, path)
+    else:
+        print_summary(summary, figures, swept, folder)
+
+
+def print_verdicts(results: list, path: Path) -> None:
+    """The claims table as the terminal shows it (report.md has the full one)."""
+    colours = {"reproduced": "green", "contradicted": "red", "untestable": "yellow"}
+    table = Table(title=f"claims ({len(results)})", header_style="bold")
+    for column in ("id", "ours", "statistic", "verdict"):
+        table.add_column(column, overflow="fold")
+    for r in results:
+        table.add_row(r.claim.id, r.ours, r.statistic, f"[{colours[r.verdict]}]{r.verdict}[/]")
+    console.print(table)
+    counts = {v: sum(r.verdict == v for r in results) for v in colours}
+    console.print(", ".join(f"{n} {v}" for v, n in counts.items()) + f"  report: {path}")
+
+
+@app.command()
+def reproduce(paper: str = typer.Argument(..., help="pm-pr | looper | biped"),
+              overrides: Optional[list[str]] = OverridesArg,
+              trials: Optional[int] = TrialsOpt, jobs: Optional[int] = JobsOpt,
+              executor: str = ExecutorOpt, out: Optional[Path] = OutOpt,
+              resume: Optional[Path] = ResumeOpt, quick: bool = QuickOpt,
+              claims: Optional[Path] = ClaimsOpt) -> None:
+    """A paper's whole evaluation into one folder (one subfolder per study or learner seed)
+    and report.md setting the paper's claims (conf/paper/) beside ours. The overrides apply
+    to every study inside; `--resume DIR` runs only what is missing."""
+    from cpgexp.reproduce import open_reproduction, resume_reproduction, write_report
+
+    with refusals():
+        jobs = check_workers(jobs, executor)
+        if resume is not None:
+            if overrides or trials is not None or quick:
+                fail(f"--resume {resume} continues the reproduction as it was started; drop "
+                     "the overrides, --trials and --quick")
+            repro = resume_reproduction(resume, claims)
+        else:
+            repro = open_reproduction(paper, list(overrides or []), trials, out, quick, claims)
+    if resume is not None and repro.paper != paper:
+        repro.close()
+        fail(f"--resume {resume} is a reproduction of {repro.paper}, not {paper}")
+    try:
+        total = sum(r.total for r in repro.runs)
+        pending = sum(r.pending for r in repro.runs)
+        console.print(f"reproduce {repro.paper}: {len(repro.runs)} runs, {total} units "
+                      f"({total - pending} already done), {jobs} {executor} worker(s) -> {repro.folder}")
+        _reproduce_with_progress(repro, jobs, executor)
+    finally:
+        repro.close()
+    with refusals():
+        path, results = write_report(repro.folder, claims)
+    print_verdicts(results, path)
+
+
+def _reproduce_with_progress(repro, jobs: int, executor: str) -> None:
+    """One progress line per study (or seed) and one overall line with the ETA."""
+    from rich.progress import (BarColumn, MofNCompleteColumn, Progress, TextColumn,
+                               TimeElapsedColumn, TimeRemainingColumn)
+
+    progress = Progress(TextColumn("[bold]{task.description:<14}"), BarColumn(), MofNCompleteColumn(),
+                        TextColumn("success {task.fields[rate]}"), TimeElapsedColumn(),
+                        TextColumn("ETA"), TimeRemainingColumn(), console=console)
+    counts: dict[str, list[int]] = {}
+    with progress:
+        tasks = {r.name: progress.add_task(r.name, total=r.total, completed=r.done, rate="—")
+                 for r in repro.runs}
+        overall = progress.add_task("overall", total=sum(r.pending for r in repro.runs), rate="—")
+        try:
+            for name, row in repro.run(jobs, executor):
+                seen = counts.setdefault(name, [0, 0])
+                seen[0] += bool(row.get("success"))
+                seen[1] += 1
+                progress.update(tasks[name], advance=1, rate=f"{seen[0]}/{seen[1]}")
+                progress.update(overall, advance=1,
+                                rate=f"{sum(c[0] for c in counts.values())}/"
+                                     f"{sum(c[1] for c in counts.values())}")
+        except KeyboardInterrupt:
+            progress.stop()
+            errors.print(f"interrupted: every finished row is saved; continue with "
+                         f"`cpgexp reproduce {repro.paper} --resume {repro.folder}`")
+            raise typer.Exit(130)
 
 
 @app.command()

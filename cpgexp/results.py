@@ -78,6 +78,20 @@ def check_new_folder(out: Path) -> None:
                            f"or continue it with --resume {out}")
 
 
+def read_folder_file(folder: Path, name: str, what: str, parse) -> dict:
+    """A folder's description file (study.yaml, reproduce.yaml) through `parse`; a missing,
+    unreadable or incomplete one is one ResultsError naming it."""
+    from omegaconf import OmegaConf
+
+    saved = folder / name
+    if not saved.is_file():
+        raise ResultsError(f"{folder}: no {name} there (not a cpgexp {what} folder)")
+    try:
+        return parse(OmegaConf.to_container(OmegaConf.load(saved)))
+    except Exception as exc:  # not YAML, not a mapping, a key missing or of the wrong type
+        raise ResultsError(f"{saved}: not a cpgexp {what} file ({' '.join(str(exc).split())})") from None
+
+
 class FolderLock:
     """An exclusive lock on a results folder for as long as this process writes it, so a
     second process (a resume, a report) is refused instead of interleaving rows. The OS

@@ -19,7 +19,7 @@ from cpgexp.config import ConfigError, ExperimentConfig, from_dict
 from cpgexp.executors import EXECUTORS, run_local, run_submitit
 from cpgexp.resources import resolve_path
 from cpgexp.results import (FolderLock, ResultsError, TrialTable, check_new_folder, columns_for,
-                            complete_trial_keys, git_commit, new_run_dir)
+                            complete_trial_keys, git_commit, new_run_dir, read_folder_file)
 from cpgexp.studies.grid import QUICK, TrialSpec, build_specs, expand_preset, trial_key
 from cpgexp.studies.summary import summary_table
 
@@ -151,16 +151,11 @@ def open_study(command: str, overrides: list[str], trials: int | None, out: Path
 
 def read_study_file(folder: Path) -> dict:
     """study.yaml of a folder, checked; ResultsError if the folder is not a study."""
-    saved = folder / STUDY_FILE
-    if not saved.is_file():
-        raise ResultsError(f"{folder}: no {STUDY_FILE} there (not a cpgexp study folder)")
-    try:
-        meta = OmegaConf.to_container(OmegaConf.load(saved))
-        command, overrides, trials = meta["command"], list(meta["overrides"]), int(meta["trials"])
-    except Exception as exc:  # not YAML, not a mapping, a key missing or of the wrong type
-        raise ResultsError(f"{saved}: not a cpgexp study file ({' '.join(str(exc).split())})") from None
-    return {"command": command, "overrides": overrides, "trials": trials,
-            "swept": list(meta.get("swept", []))}
+    def parse(meta: dict) -> dict:
+        return {"command": meta["command"], "overrides": list(meta["overrides"]),
+                "trials": int(meta["trials"]), "swept": list(meta.get("swept", []))}
+
+    return read_folder_file(folder, STUDY_FILE, "study", parse)
 
 
 def resume_study(folder: Path) -> Study:
