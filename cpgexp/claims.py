@@ -101,6 +101,12 @@ def load_claims(path: Path) -> ClaimsFile:
     for key in ("paper", "title", "kind", "runs", "tables", "claims"):
         if key not in raw:
             _fail(str(path), f"missing key {key!r}")
+    top = {"paper", "title", "kind", "runs", "tables", "claims", "defaults", "figures", "quick",
+           "paper_values", "beside"}
+    if set(raw) - top:
+        _fail(str(path), f"unknown key(s) {sorted(set(raw) - top)}; valid: {', '.join(sorted(top))}")
+    if raw["kind"] not in ("studies", "training"):
+        _fail(str(path), f"kind={raw['kind']!r} is unknown; valid: studies, training")
     defaults = raw.get("defaults", {}) or {}
     known = set(Claim.__dataclass_fields__)
     claims, seen = [], set()

@@ -294,7 +294,14 @@ def reproduce(paper: str = typer.Argument(..., help="pm-pr | looper | biped"),
         pending = sum(r.pending for r in repro.runs)
         console.print(f"reproduce {repro.paper}: {len(repro.runs)} runs, {total} units "
                       f"({total - pending} already done), {jobs} {executor} worker(s) -> {repro.folder}")
-        _reproduce_with_progress(repro, jobs, executor)
+        import shlex
+
+        options = [*(["--quick"] if quick else []), *(["--trials", str(trials)] if trials else []),
+                   "--jobs", str(jobs), "--executor", executor,
+                   *(["--out", str(out)] if out else []), *(["--resume", str(resume)] if resume else []),
+                   *(["--claims", str(claims)] if claims else [])]
+        command = shlex.join(["cpgexp", "reproduce", paper, *options, *(overrides or [])])
+        _reproduce_with_progress(repro, jobs, executor, command)
     finally:
         repro.close()
     with refusals():
@@ -302,7 +309,7 @@ def reproduce(paper: str = typer.Argument(..., help="pm-pr | looper | biped"),
     print_verdicts(results, path)
 
 
-def _reproduce_with_progress(repro, jobs: int, executor: str) -> None:
+def _reproduce_with_progress(repro, jobs: int, executor: str, command: str) -> None:
     """One progress line per study (or seed) and one overall line with the ETA."""
     from rich.progress import (BarColumn, MofNCompleteColumn, Progress, TextColumn,
                                TimeElapsedColumn, TimeRemainingColumn)
@@ -316,7 +323,7 @@ def _reproduce_with_progress(repro, jobs: int, executor: str) -> None:
                  for r in repro.runs}
         overall = progress.add_task("overall", total=sum(r.pending for r in repro.runs), rate="—")
         try:
-            for name, row in repro.run(jobs, executor):
+            for name, row in repro.run(jobs, executor, command):
                 seen = counts.setdefault(name, [0, 0])
                 seen[0] += bool(row.get("success"))
                 seen[1] += 1

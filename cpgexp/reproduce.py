@@ -16,7 +16,7 @@ import shutil
 import subprocess
 import sys
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Iterator
 
@@ -29,7 +29,7 @@ from cpgexp.resources import conf_dir
 from cpgexp.results import (FolderLock, ResultsError, check_new_folder, columns_for,
                             complete_trial_keys, git_commit, new_run_dir, read_folder_file)
 from cpgexp.studies.grid import QUICK, expand_preset, trial_key
-from cpgexp.studies.study import STUDY_FILE, _plan, open_study, resume_study, summarise
+from cpgexp.studies.study import STUDY_FILE, open_study, plan_specs, resume_study, summarise
 
 PAPERS = {"pm-pr": "pm_pr", "looper": "looper", "biped": "biped"}
 REPRODUCE_FILE = "reproduce.yaml"
@@ -51,8 +51,7 @@ class Run:
     overrides: list[str]
     total: int
     done: int
-    specs: list = field(default_factory=list)  # a study's TrialSpecs (empty for a seed)
-    trials: int = 1                             # seeds per grid point of a study
+    trials: int = 1  # seeds per grid point of a study
 
     @property
     def pending(self) -> int:
@@ -75,10 +74,11 @@ class Reproduction:
         self.lock.release()
 
     # ------------------------------------------------------------------ running
-    def run(self, jobs: int, executor: str) -> Iterator[tuple[str, dict]]:
-        """Run everything missing; yields (run name, row) as each trial or seed finishes."""
+    def run(self, jobs: int, executor: str, command: str) -> Iterator[tuple[str, dict]]:
+        """Run everything missing; yields (run name, row) as each trial or seed finishes.
+        `command`: the command line, recorded in reproduce.yaml for the report."""
         started = time.time()
-        invocation = {"argv": shlex.join(["cpgexp", *sys.argv[1:]]) if sys.argv else "",
+        invocation = {"argv": command,
                       "started": time.strftime("%Y-%m-%d %H:%M:%S UTC", time.gmtime(started)),
                       "jobs": jobs, "executor": executor, "wall_s": 0.0}
         self.meta["invocations"].append(invocation)
@@ -155,16 +155,16 @@ def _plan_runs(plan: dict, folder: Path, overrides: list[str], trials: int | Non
         sub = folder / name
         if (sub / STUDY_FILE).is_file():  # already opened: its own saved plan is the truth
             study = resume_study(sub)
-            specs, study_overrides = study.specs, study.overrides
-            done = len(study.specs) - len(study.pending())
+            specs = study.specs
+            done = len(specs) - len(study.pending())
             study.close()
         else:
-            specs, swept = _plan(spec["command"], (QUICK if quick else []) + expanded, n)
-            done, study_overrides = 0, base
+            specs, swept = plan_specs(spec["command"], (QUICK if quick else []) + expanded, n)
+            done = 0
             if (sub / "trials.csv").is_file():
                 finished = complete_trial_keys(sub / "trials.csv", columns_for(swept))
                 done = sum(trial_key(s) in finished for s in specs)
-        runs.append(Run(name, spec["command"], study_overrides, len(specs), done, specs, n))
+        runs.append(Run(name, spec["command"], base, len(specs), done, n))
     return runs
 
 

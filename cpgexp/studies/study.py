@@ -117,7 +117,7 @@ def check_workers(jobs: int | None, executor: str) -> int:
     return jobs
 
 
-def _plan(command: str, overrides: list[str], trials: int) -> tuple[list[TrialSpec], list[str]]:
+def plan_specs(command: str, overrides: list[str], trials: int) -> tuple[list[TrialSpec], list[str]]:
     """Every trial of a study, validated (configs, robot, files); nothing is written."""
     specs, swept = build_specs(overrides, trials, command, git_commit())
     for spec in specs:
@@ -134,7 +134,7 @@ def open_study(command: str, overrides: list[str], trials: int | None, out: Path
     trials = trials if trials is not None else (preset_trials or 15)
     if quick:
         overrides = QUICK + overrides
-    specs, swept = _plan(command, overrides, trials)
+    specs, swept = plan_specs(command, overrides, trials)
     tag = hashlib.sha1(repr((overrides, trials)).encode()).hexdigest()[:8]
     folder = new_run_dir(command, out, tag)
     lock = FolderLock(folder)
@@ -164,7 +164,7 @@ def resume_study(folder: Path) -> Study:
         meta = read_study_file(folder)
     except ResultsError as exc:
         raise ResultsError(f"--resume {exc}") from None
-    specs, swept = _plan(meta["command"], meta["overrides"], meta["trials"])
+    specs, swept = plan_specs(meta["command"], meta["overrides"], meta["trials"])
     lock = FolderLock(folder)
     study = Study(meta["command"], folder, meta["overrides"], meta["trials"], swept, specs, lock)
     try:
