@@ -9,6 +9,9 @@ from __future__ import annotations
 
 import concurrent.futures as cf
 import multiprocessing
+import os
+import signal
+import sys
 import time
 from pathlib import Path
 from typing import Callable, Iterator, Sequence
@@ -20,6 +23,18 @@ def _run_batch(worker: Callable[[dict], dict], specs: Sequence[dict]) -> list[di
     return [worker(spec) for spec in specs]
 
 
+def _end_with_parent(parent: int) -> None:
+    """Pool initializer: the worker ends when the study process ends, even by SIGKILL. A
+    forked worker shares the parent's open files, the folder lock among them, so an orphan
+    would keep the lock (refusing --resume) and wait forever for work (Linux: PR_SET_PDEATHSIG)."""
+    if sys.platform.startswith("linux"):
+        import ctypes
+
+        ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGKILL)  # 1 = PR_SET_PDEATHSIG
+    if os.getppid() != parent:  # the parent died before the signal was armed
+        os._exit(1)
+
+
 def run_local(worker: Callable[[dict], dict], specs: Sequence[dict], jobs: int) -> Iterator[dict]:
     """Rows in completion order from `jobs` worker processes (forked: no re-import cost)."""
     if jobs == 1:
@@ -27,7 +42,8 @@ def run_local(worker: Callable[[dict], dict], specs: Sequence[dict], jobs: int) 
             yield worker(spec)
         return
     context = multiprocessing.get_context("fork")
-    pool = cf.ProcessPoolExecutor(max_workers=jobs, mp_context=context)
+    pool = cf.ProcessPoolExecutor(max_workers=jobs, mp_context=context,
+                                  initializer=_end_with_parent, initargs=(os.getpid(),))
     futures = [pool.submit(worker, spec) for spec in specs]
     try:
         for future in cf.as_completed(futures):

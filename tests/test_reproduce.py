@@ -1,7 +1,9 @@
-"""`cpgexp reproduce`: a real SIGKILL halfway and --resume run every trial key exactly once;
+"""`cpgexp reproduce`: a real SIGKILL halfway (of the command, not its workers) and --resume
+run every trial key exactly once;
 misuse is refused before anything is written. Real (5 s) PyBullet trials on a small plan."""
 
 import csv
+import fcntl
 import os
 import signal
 import subprocess
@@ -29,6 +31,21 @@ def small_claims(tmp_path):
     return path
 
 
+def lock_is_free(path, within_s):
+    """Whether the folder lock can be taken within `within_s` (the workers die with the
+    command, asynchronously)."""
+    deadline = time.monotonic() + within_s
+    with path.open("a") as f:
+        while time.monotonic() < deadline:
+            try:
+                fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+                fcntl.flock(f, fcntl.LOCK_UN)
+                return True
+            except BlockingIOError:
+                time.sleep(0.05)
+    return False
+
+
 def keys(path):
     with path.open() as f:
         return [row["trial_key"] for row in csv.DictReader(f)]
@@ -44,16 +61,16 @@ def test_sigkill_halfway_then_resume_runs_each_trial_key_once(tmp_path):
     claims, out = small_claims(tmp_path), tmp_path / "repro"
     cmd = [sys.executable, "-m", "cpgexp.cli", "reproduce", "pm-pr", "--quick", "--trials", "2",
            "--jobs", "2", "--out", str(out), "--claims", str(claims), *SHORT]
-    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                            start_new_session=True)
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     table = out / "situations" / "trials.csv"
     deadline = time.monotonic() + 240
     while time.monotonic() < deadline and proc.poll() is None:
         if table.is_file() and len(table.read_bytes().splitlines()) > 4:  # header + >= 4 rows
             break
         time.sleep(0.05)
-    os.killpg(proc.pid, signal.SIGKILL)  # the command and its workers, mid-study
+    os.kill(proc.pid, signal.SIGKILL)  # the command only, mid-study: its workers must follow
     proc.wait()
+    assert lock_is_free(out / "situations" / ".lock", within_s=10), "an orphan keeps the lock"
     done = keys(table)
     assert 4 <= len(done) < 16, "the kill must land halfway through the second study"
     assert not (out / "report.md").exists()
