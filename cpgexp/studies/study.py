@@ -19,7 +19,7 @@ from cpgexp.config import ConfigError, ExperimentConfig, from_dict
 from cpgexp.executors import EXECUTORS, run_local, run_submitit
 from cpgexp.resources import resolve_path
 from cpgexp.results import (FolderLock, ResultsError, TrialTable, check_new_folder, columns_for,
-                            complete_trial_keys, git_commit, new_run_dir)
+                            complete_trial_keys, git_commit, new_run_dir, read_folder_file)
 from cpgexp.studies.grid import QUICK, TrialSpec, build_specs, expand_preset, trial_key
 from cpgexp.studies.summary import summary_table
 
@@ -117,7 +117,7 @@ def check_workers(jobs: int | None, executor: str) -> int:
     return jobs
 
 
-def _plan(command: str, overrides: list[str], trials: int) -> tuple[list[TrialSpec], list[str]]:
+def plan_specs(command: str, overrides: list[str], trials: int) -> tuple[list[TrialSpec], list[str]]:
     """Every trial of a study, validated (configs, robot, files); nothing is written."""
     specs, swept = build_specs(overrides, trials, command, git_commit())
     for spec in specs:
@@ -134,7 +134,7 @@ def open_study(command: str, overrides: list[str], trials: int | None, out: Path
     trials = trials if trials is not None else (preset_trials or 15)
     if quick:
         overrides = QUICK + overrides
-    specs, swept = _plan(command, overrides, trials)
+    specs, swept = plan_specs(command, overrides, trials)
     tag = hashlib.sha1(repr((overrides, trials)).encode()).hexdigest()[:8]
     folder = new_run_dir(command, out, tag)
     lock = FolderLock(folder)
@@ -151,16 +151,11 @@ def open_study(command: str, overrides: list[str], trials: int | None, out: Path
 
 def read_study_file(folder: Path) -> dict:
     """study.yaml of a folder, checked; ResultsError if the folder is not a study."""
-    saved = folder / STUDY_FILE
-    if not saved.is_file():
-        raise ResultsError(f"{folder}: no {STUDY_FILE} there (not a cpgexp study folder)")
-    try:
-        meta = OmegaConf.to_container(OmegaConf.load(saved))
-        command, overrides, trials = meta["command"], list(meta["overrides"]), int(meta["trials"])
-    except Exception as exc:  # not YAML, not a mapping, a key missing or of the wrong type
-        raise ResultsError(f"{saved}: not a cpgexp study file ({' '.join(str(exc).split())})") from None
-    return {"command": command, "overrides": overrides, "trials": trials,
-            "swept": list(meta.get("swept", []))}
+    def parse(meta: dict) -> dict:
+        return {"command": meta["command"], "overrides": list(meta["overrides"]),
+                "trials": int(meta["trials"]), "swept": list(meta.get("swept", []))}
+
+    return read_folder_file(folder, STUDY_FILE, "study", parse)
 
 
 def resume_study(folder: Path) -> Study:
@@ -169,7 +164,7 @@ def resume_study(folder: Path) -> Study:
         meta = read_study_file(folder)
     except ResultsError as exc:
         raise ResultsError(f"--resume {exc}") from None
-    specs, swept = _plan(meta["command"], meta["overrides"], meta["trials"])
+    specs, swept = plan_specs(meta["command"], meta["overrides"], meta["trials"])
     lock = FolderLock(folder)
     study = Study(meta["command"], folder, meta["overrides"], meta["trials"], swept, specs, lock)
     try:
