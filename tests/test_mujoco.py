@@ -131,8 +131,9 @@ def test_bad_engine_input_exits_2_without_traceback_or_folder(tmp_path, args):
 def test_force_magnitude_sensing_reads_at_least_the_normal_force():
     runs = {}
     for sensing in ("normal", "magnitude"):
+        # 4.7 cm strides, so the feet push with friction enough to measure
         cfg = compose(["sim=mujoco", "feedback=none", "sim.duration_s=2", "sim.hold_updates=30",
-                       f"robot.grf_sensing={sensing}"])
+                       "robot.stride_m=0.047", "robot.lift_m=0.02", f"robot.grf_sensing={sensing}"])
         runs[sensing] = simulate(cfg)[0].contact_force
     assert np.all(runs["magnitude"] >= runs["normal"] - 1e-9)
     assert runs["magnitude"].sum() > 1.01 * runs["normal"].sum()  # friction adds to the norm
