@@ -313,12 +313,23 @@ def compare_pm_pr(overrides: Optional[list[str]] = OverridesArg, trials: Optiona
 
 
 @app.command()
-def report(folder: Path = typer.Argument(..., help="a results folder of sweep/compare-pm-pr")) -> None:
+def report(folder: Path = typer.Argument(..., help="a results folder of sweep/compare-pm-pr/train, "
+                                         "or a folder of train runs (one per learner seed)")) -> None:
     """Redraw summary.csv and every figure of a results folder from its CSVs alone."""
     from omegaconf import OmegaConf
 
+    from cpgexp.report import draw_learner, draw_learner_seeds
+
+    if (folder / "learning_curve.csv").is_file():
+        figures = draw_learner(folder)
+        console.print(f"figures: {', '.join(str(p) for p in figures)}")
+        return
+    if sorted(folder.glob("*/learning_curve.csv")):
+        figures = draw_learner_seeds(folder)
+        console.print(f"figures: {', '.join(str(p) for p in figures)}")
+        return
     if not (folder / "trials.csv").is_file():
-        fail(f"{folder}: no trials.csv there (not a cpgexp results folder)")
+        fail(f"{folder}: no trials.csv or learning_curve.csv there (not a cpgexp results folder)")
     meta = OmegaConf.load(folder / STUDY_DIR_FILE) if (folder / STUDY_DIR_FILE).is_file() else {}
     _summarise(folder, list(meta.get("swept", [])))
 
@@ -378,47 +389,50 @@ def bench(overrides: Optional[list[str]] = OverridesArg, out: Optional[Path] = O
     console.print(f"results: {folder / 'bench.csv'}")
 
 
-LEARNERS = {  # learner -> (module, the robot it learns on)
-    "cpg_actor_critic": ("cpgexp.learning.cpg_actor_critic", "looper"),
-    "nnrl": ("cpgexp.learning.nnrl", "biped3"),
-}
-
-
 @app.command()
 def train(overrides: Optional[list[str]] = OverridesArg, out: Optional[Path] = OutOpt,
-          quick: bool = typer.Option(False, "--quick", help="a few short episodes (smoke runs)")
+          quick: bool = typer.Option(False, "--quick",
+                                     help="the learner's quick_overrides: a short run that still learns")
           ) -> None:
     """Learning: `robot=looper learner=cpg_actor_critic` or `robot=biped3 learner=nnrl`."""
-    import importlib
+    import json
 
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+
+    from cpgexp.learning import CsvLog, learners
+    from cpgexp.report import draw_learner
+
+    overrides = list(overrides or [])
     cfg = load_config(overrides)
-    if cfg.learner.name not in LEARNERS:
-        fail(f"learner={cfg.learner.name!r} cannot train; valid: {', '.join(LEARNERS)}")
-    module_name, robot = LEARNERS[cfg.learner.name]
-    if cfg.robot.name != robot:
-        fail(f"learner={cfg.learner.name} trains robot={robot}, not robot={cfg.robot.name}")
+    if quick:
+        cfg = load_config(list(getattr(cfg.learner, "quick_overrides", [])) + overrides)
+    modules = learners()
+    if cfg.learner.name not in modules:
+        fail(f"learner={cfg.learner.name!r} cannot train; valid: {', '.join(modules)}")
+    module = modules[cfg.learner.name]
+    if cfg.robot.name != module.ROBOT:
+        fail(f"learner={cfg.learner.name} trains robot={module.ROBOT}, not robot={cfg.robot.name}")
     try:
         folder = new_run_dir("train", out, cfg.key())
     except ResultsError as exc:
         fail(str(exc))
     (folder / "config.yaml").write_text(cfg.to_yaml())
-    module = importlib.import_module(module_name)
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
-
     progress = Progress(TextColumn(f"[bold]{cfg.learner.name}"), BarColumn(), MofNCompleteColumn(),
                         TextColumn("{task.fields[last]}"), TimeRemainingColumn(), console=console)
-    total = getattr(cfg.learner, "quick_iterations" if quick else "iterations", None) or \
-        getattr(cfg.learner, "quick_episodes" if quick else "episodes", None)
-    with progress:
-        task = progress.add_task("train", total=total, last="")
+    with progress, CsvLog(folder) as log:
+        task = progress.add_task("train", total=cfg.learner.episodes, last="")
 
-        def on_step(index: int, row: dict) -> None:
-            shown = ", ".join(f"{k}={v:.3g}" for k, v in row.items()
-                              if isinstance(v, float) and k in ("mean_reward", "return",
-                                                                "distance_m", "steps_walked"))
-            progress.update(task, completed=index + 1, last=shown)
+        def on_row(table: str, row: dict) -> None:
+            if table == "learning_curve":
+                shown = ", ".join(f"{k}={row[k]:.3g}" for k in ("mean_reward", "return",
+                                                               "distance_m", "steps_walked")
+                                  if k in row)
+                progress.update(task, completed=row["episode"], last=shown)
 
-        summary = module.train(cfg.robot, cfg.learner, cfg.seed, folder, quick, on_step)
+        log.listeners.append(on_row)
+        summary = module.train(cfg, folder, log)
+    (folder / "summary.json").write_text(json.dumps(summary, indent=2, default=float) + "\n")
+    figures = draw_learner(folder)
     table = Table(title=f"train {cfg.learner.name} on {cfg.robot.name}", header_style="bold")
     table.add_column("result")
     table.add_column("value", justify="right")
@@ -426,7 +440,7 @@ def train(overrides: Optional[list[str]] = OverridesArg, out: Optional[Path] = O
         if isinstance(value, (int, float, str, bool)):
             table.add_row(key, _fmt(value))
     console.print(table)
-    console.print(f"results: {folder}")
+    console.print(f"results: {folder}  (figures: {', '.join(p.name for p in figures)})")
 
 
 def main() -> None:

@@ -184,3 +184,139 @@ def phase_response_figure(curves: dict[str, tuple[np.ndarray, np.ndarray]], titl
     fig.savefig(path, dpi=120)
     plt.close(fig)
     return path
+
+
+# --------------------------------------------------------------------------- learners
+def _learner_kind(curve: pd.DataFrame) -> str:
+    """Which learner logged this curve: the biped's has steps, the looper's has θ."""
+    return "nnrl" if "steps_walked" in curve.columns else "cpg_actor_critic"
+
+
+def _trailing(values: pd.Series, window: int = 5) -> pd.Series:
+    return values.rolling(window, min_periods=1).mean()
+
+
+def draw_learner(folder: Path) -> list[Path]:
+    """Every figure of one `cpgexp train` folder, from its CSVs (and config.yaml for the biped's
+    geometry)."""
+    folder = Path(folder)
+    figures = folder / "figures"
+    figures.mkdir(exist_ok=True)
+    curve = pd.read_csv(folder / "learning_curve.csv")
+    if _learner_kind(curve) == "nnrl":
+        return _draw_biped(folder, curve, figures)
+    return _draw_looper(folder, curve, figures)
+
+
+def _draw_looper(folder: Path, curve: pd.DataFrame, figures: Path) -> list[Path]:
+    """Fig. 3 style learning curve (raw, trailing 5, centred 30 as the paper's) and Fig. 4 style x1."""
+    fig, ax = plt.subplots(figsize=(6, 4))
+    ax.plot(curve["episode"], curve["mean_reward"], ".", color="0.6", label="episode (raw)")
+    ax.plot(curve["episode"], _trailing(curve["mean_reward"]), color="C1",
+            label="trailing 5-episode mean (plateau read-off)")
+    ax.plot(curve["episode"], curve["mean_reward"].rolling(30, center=True, min_periods=1).mean(),
+            color="C0", label="centred 30-episode mean (the paper's line)")
+    ax.set_xlabel("learning episode")
+    ax.set_ylabel("average reward (m/s)")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(figures / "learning_curve.png", dpi=120)
+    plt.close(fig)
+    drawn = [figures / "learning_curve.png"]
+    trace = pd.read_csv(folder / "evaluation_x1.csv")
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for (phase, seed), group in trace.groupby(["phase", "seed"]):
+        label = f"{phase} learning" if seed == trace["seed"].min() else None
+        ax.plot(group["time_s"], group["x1_m"], color="C3" if phase == "before" else "C0",
+                alpha=0.8, label=label)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("x1, centre link (m)")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(figures / "x1_before_after.png", dpi=120)
+    plt.close(fig)
+    return drawn + [figures / "x1_before_after.png"]
+
+
+def _draw_biped(folder: Path, curve: pd.DataFrame, figures: Path) -> list[Path]:
+    """Fig. 4 style learning curve, Fig. 5 style torso portrait, stick figures after training."""
+    from cpgexp.robots.biped3 import Biped3Config
+    from cpgexp.robots.biped3_analytic import points
+
+    fig, ax = plt.subplots(figsize=(6, 3.5))
+    ax.plot(curve["episode"], curve["discounted_return"], label="discounted return")
+    ax.plot(curve["episode"], curve["return"], alpha=0.6, label="return")
+    ax.set_xlabel("episode")
+    ax.set_ylabel("reward")
+    ax2 = ax.twinx()
+    ax2.plot(curve["episode"], curve["steps_walked"], color="grey", lw=0.8, ls=":")
+    ax2.set_ylabel("steps walked", color="grey")
+    ax.legend(loc="lower right")
+    fig.tight_layout()
+    fig.savefig(figures / "learning_curve.png", dpi=120)
+    plt.close(fig)
+
+    traj = pd.read_csv(folder / "trajectory.csv")
+    fig, ax = plt.subplots(figsize=(5, 4))
+    for (phase, model), g in traj.groupby(["phase", "model"]):
+        ax.plot(g["theta3"], g["dtheta3"], lw=0.8, alpha=1.0 if phase == "after" else 0.4,
+                label=f"{phase}, {model}")
+    ax.set_xlabel("torso angle θ3 [rad]")
+    ax.set_ylabel("torso rate θ̇3 [rad/s]")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(figures / "torso_portrait.png", dpi=120)
+    plt.close(fig)
+
+    saved = OmegaConf.load(folder / "config.yaml") if (folder / "config.yaml").is_file() else None
+    robot = Biped3Config(**OmegaConf.to_container(saved.robot)) if saved else Biped3Config()
+    walk = traj[traj["phase"] == "after"]
+    walk = walk[walk["model"] == walk["model"].iloc[0]] if len(walk) else walk
+    fig, ax = plt.subplots(figsize=(10, 2.8))
+    for i in range(0, len(walk), 20):
+        row = walk.iloc[i]
+        th = row[["theta1", "theta2", "theta3"]].to_numpy(dtype=float)
+        pts = points(robot.params, th, foot=np.array([row["stance_foot_x"], 0.0]))
+        for a, b, color in (("stance_foot", "hip", "C0"), ("hip", "swing_foot", "C1"),
+                            ("hip", "torso", "k")):
+            ax.plot([pts[a][0], pts[b][0]], [pts[a][1], pts[b][1]], color=color, lw=0.8)
+    ax.axhline(0.0, color="grey", lw=0.5)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m]")
+    ax.set_title("after training (stance leg blue, swing leg orange, torso black)")
+    fig.tight_layout()
+    fig.savefig(figures / "stick_figures.png", dpi=120)
+    plt.close(fig)
+    return [figures / n for n in ("learning_curve.png", "torso_portrait.png", "stick_figures.png")]
+
+
+def draw_learner_seeds(folder: Path, out: Path | None = None) -> list[Path]:
+    """Learning curves over the learner seeds of a folder of `cpgexp train` runs (one
+    subfolder each): every seed's raw curve, their median, and the weight-change norms."""
+    folder = Path(folder)
+    out = Path(out) if out is not None else folder / "figures"
+    out.mkdir(parents=True, exist_ok=True)
+    runs = sorted(p.parent for p in folder.glob("*/learning_curve.csv"))
+    curves = {run.name: pd.read_csv(run / "learning_curve.csv") for run in runs}
+    kind = _learner_kind(next(iter(curves.values())))
+    panels = ([("steps_walked", "steps walked"), ("rms_torso_rad", "rms torso angle θ3 [rad]"),
+               ("actor_dw", "‖Δw‖ actor"), ("critic_dw", "‖Δw‖ critic")] if kind == "nnrl" else
+              [("mean_reward", "average reward (m/s)"), ("distance_m", "distance per episode (m)"),
+               ("theta_dw", "‖Δθ‖ per episode")])
+    fig, axes = plt.subplots(len(panels), 1, figsize=(6.4, 2.3 * len(panels)), sharex=True)
+    for ax, (column, label) in zip(axes, panels):
+        stacked = pd.concat([c.set_index("episode")[column] for c in curves.values()], axis=1)
+        for i, (name, c) in enumerate(curves.items()):
+            ax.plot(c["episode"], c[column], lw=0.7, alpha=0.5, color=f"C{i}", label=name)
+        ax.plot(stacked.index, stacked.median(axis=1), color="k", lw=1.4, label="median")
+        if column.endswith("_dw"):
+            ax.set_yscale("log")
+        ax.set_ylabel(label, fontsize=8)
+    axes[0].legend(fontsize=6, ncol=3)
+    axes[-1].set_xlabel("episode")
+    axes[0].set_title(f"{folder.name}: {len(curves)} learner seeds (raw curves)")
+    fig.tight_layout()
+    path = out / f"{folder.name}_curves.png"
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return [path]

@@ -13,7 +13,11 @@ ridge: 0.001                   # Tikhonov term of the least-squares solve, per s
 initial_theta: [0.0006, 0.0001, 0.0012, -0.0005, -0.0004, 0.0011]   # the paper's
 initial_state_std: 0.1         # CPG neurons start at N(0, std^2), seeded per episode
 evaluation_seeds: 10           # before and after, the same seeded starts
-moving_average_episodes: 30
-quick_episodes: 4              # --quick caps episodes, episode_s and evaluation_seeds at these
-quick_episode_s: 4.0
-quick_evaluation_seeds: 5
+moving_average_episodes: 30    # the Fig. 3 line (figures only; the plateau uses the raw curve)
+self_excitation: 1.1           # W^S of eq. 1 (the paper's); the period for omega_4 is measured from these
+mutual_inhibition: 0.7         # W^I
+time_constant_per_s: 4.0       # c
+quick_overrides:               # --quick: applied before the user's overrides
+  - learner.episodes=6
+  - learner.episode_s=20
+  - learner.evaluation_seeds=2

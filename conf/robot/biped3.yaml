@@ -1,4 +1,4 @@
-# Planar 3-link biped (issue 7); schema: cpgexp.robots.biped3.Biped3Config. SI units, rad.
+# Planar 3-link biped (Ghanbari et al.); schema: cpgexp.robots.biped3.Biped3Config. SI units, rad.
 name: biped3
 model: analytic  # analytic | pybullet
 urdf: urdf/biped3.urdf  # relative to the repository root
@@ -23,6 +23,7 @@ init_jitter_rad: 0.03  # uniform ± on θ1 (θ2 mirrors it) and θ3, per seed
 init_jitter_rad_s: 0.15  # uniform ± on each rate, per seed
 max_steps: 30  # walking steps per episode
 max_step_s: 2.0  # a step lasting longer counts as a fall (stalled)
+strike_stance_rad: 0.2  # heel strike when θ1 reaches this; None: foot height
 min_step_rad: 0.05  # heel strike needs θ1 > this and θ2 < −this
 fall_torso_rad: 1.0  # |θ3| beyond this is a fall
 fall_leg_rad: 1.2  # |θ1| beyond this is a fall (hip near the ground)

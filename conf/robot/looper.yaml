@@ -17,3 +17,6 @@ initial_extension_jitter: 1.0  # start extension: half stroke ± jitter/2 of the
 control_hz: 20.0               # CPG, actor and actuator commands
 physics_substeps: 8            # 160 Hz physics
 episode_s: 45.0                # the world's time limit; learner.episode_s may not exceed it
+obs_noise_m: 0.0               # camera: std of each measured position (0: exact)
+obs_delay_steps: 0             # camera: control periods between a frame and its delivery
+camera_hz: 0.0                 # camera frame rate; 0: a frame every control period

@@ -96,14 +96,21 @@ def phases(states: np.ndarray) -> np.ndarray:
 
 
 def measure_period(
-    dt: float = 0.05, duration_s: float = 200.0, initial_state: float = 0.01
+    dt: float = 0.05,
+    duration_s: float = 200.0,
+    initial_state: float = 0.01,
+    self_excitation: float = SELF_EXCITATION,
+    mutual_inhibition: float = MUTUAL_INHIBITION,
+    time_constant: float = TIME_CONSTANT,
 ) -> tuple[float, float]:
     """(period in s, amplitude of y_1) of one free-running oscillator from a small state.
 
     Period from the mean spacing of rising zero crossings of y_1 in the second half of the
     run (after the transient), each located by linear interpolation between updates.
     """
-    osc = TwoNeuronOscillators(np.array([[initial_state], [0.0]]), dt)
+    osc = TwoNeuronOscillators(
+        np.array([[initial_state], [0.0]]), dt, self_excitation, mutual_inhibition, time_constant
+    )
     steps = int(round(duration_s / dt))
     trace = np.empty(steps)
     for n in range(steps):

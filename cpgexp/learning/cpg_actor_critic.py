@@ -25,9 +25,18 @@ peaks (at e²) where the cosine is −1. We read it as von Mises bumps of concen
 2π/16 apart. ω_1..ω_3 are the oscillators' angles atan2(y_{2i}, y_{2i−1}) (arctan(y_{2i}/y_{2i−1})
 as printed, extended to the full circle). The printed ω_4 = arctan((ẋ3 − ẋ2)/(x3 − x2)) has no
 offset and stays near 0 (a velocity over a 0.31 m length), so it is read as the phase of the
-body's stretch, ω_4 = atan2(X2/Ω, X1), with the same X as the actor and Ω = 2π/2.475 s the
+body's stretch, ω_4 = atan2(X2/Ω, X1), with the same X as the actor and Ω = 2π/T the
 oscillators' angular frequency, which makes a sinusoidal stretch turn at the oscillator's rate
-and in its sense (ω_4 − ω_1 is then the stretch's phase lag behind the body oscillator).
+and in its sense (ω_4 − ω_1 is then the stretch's phase lag behind the body oscillator). T is
+measured from the configured W^S, W^I, c (cpg.two_neuron.measure_period; 2.475 s for the
+paper's 1.1, 0.7, 4), so changing them keeps ω_4 right.
+
+Sensing. X and the reward come from the world's camera (robot.obs_noise_m,
+robot.obs_delay_steps, robot.camera_hz; see robots/looper.py); the distances reported as the
+learner's measure are true ones.
+
+Seeding, logging and --quick follow cpgexp.learning; figures are drawn by cpgexp.report from
+the logged CSVs.
 """
 
 from __future__ import annotations
@@ -37,18 +46,19 @@ import json
 import math
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable
 
 import numpy as np
 
 from cpgexp.config import check_range
-from cpgexp.cpg.two_neuron import TwoNeuronOscillators, actuator_commands, phases
-from cpgexp.robots.looper import LooperConfig, LooperWorld
+from cpgexp.cpg.two_neuron import TwoNeuronOscillators, actuator_commands, measure_period, phases
+from cpgexp.learning import EVALUATION_STREAM, CsvLog, episode_streams
+from cpgexp.robots.looper import LooperObs, LooperWorld
 
+ROBOT = "looper"
 PAPER_INITIAL_THETA = (0.0006, 0.0001, 0.0012, -0.0005, -0.0004, 0.0011)
-PAPER_LEARNED_THETA = (0.0007, -0.0064, -0.0027, -0.0011, -0.0102, 0.0017)
-OSCILLATOR_PERIOD_S = 2.475  # measured limit cycle of eq. 1 (see cpg/two_neuron.py)
-EVALUATION_STREAM = 10_000  # seed-sequence key that keeps evaluation episodes apart from training
+# Printed in the paper after 100 episodes on its robot; a reference, never a measurement here.
+PAPER_REPORTED_THETA_AFTER_100 = (0.0007, -0.0064, -0.0027, -0.0011, -0.0102, 0.0017)
+PLATEAU_WINDOW = 5  # trailing mean over the raw curve for the plateau read-off
 
 
 @dataclass
@@ -68,10 +78,12 @@ class CpgActorCriticConfig:
     initial_theta: tuple[float, ...] = PAPER_INITIAL_THETA
     initial_state_std: float = 0.1
     evaluation_seeds: int = 10
-    moving_average_episodes: int = 30
-    quick_episodes: int = 4
-    quick_episode_s: float = 4.0
-    quick_evaluation_seeds: int = 5
+    moving_average_episodes: int = 30   # the paper's Fig. 3 line (figures only)
+    self_excitation: float = 1.1        # W^S of eq. 1 (the paper's)
+    mutual_inhibition: float = 0.7      # W^I
+    time_constant_per_s: float = 4.0    # c
+    quick_overrides: list[str] = dataclasses.field(default_factory=lambda: [
+        "learner.episodes=6", "learner.episode_s=20", "learner.evaluation_seeds=2"])
 
     def __post_init__(self) -> None:
         self.initial_theta = tuple(float(t) for t in self.initial_theta)
@@ -86,9 +98,9 @@ class CpgActorCriticConfig:
         check_range(self, "initial_state_std", 0.0, 1.0)
         check_range(self, "evaluation_seeds", 1, 1000)
         check_range(self, "moving_average_episodes", 1, 1000)
-        check_range(self, "quick_episodes", 1, 100_000)
-        check_range(self, "quick_episode_s", 0.5, 3600.0)
-        check_range(self, "quick_evaluation_seeds", 1, 1000)
+        check_range(self, "self_excitation", 0.0, 10.0)
+        check_range(self, "mutual_inhibition", 0.0, 10.0)
+        check_range(self, "time_constant_per_s", 0.0, 100.0, low_open=True)
         if self.basis_functions < 4 or (self.basis_functions - 1) % 3 != 0:
             raise ValueError(
                 f"learner.basis_functions = {self.basis_functions!r} is invalid; valid: 3k + 1 "
@@ -133,15 +145,22 @@ def compatible_features(
 # --- critic basis (the 49 functions) -------------------------------------------------------
 
 
-def stretch_state(observation: dict, mean_length_m: float) -> np.ndarray:
-    """X = (x2 − x3 − l, ẋ2 − ẋ3) from the measured head (row 1) and tail (row 2) positions."""
-    x, v = observation["xyz"][:, 0], observation["velocity"][:, 0]
+def stretch_state(observation: LooperObs, mean_length_m: float) -> np.ndarray:
+    """X = (x2 − x3 − l, ẋ2 − ẋ3) from the camera's head (entry 1) and tail (entry 2)."""
+    x, v = observation.camera_x, observation.camera_v
     return np.array([x[1] - x[2] - mean_length_m, v[1] - v[2]])
 
 
-def state_phases(oscillator_states: np.ndarray, stretch: np.ndarray) -> np.ndarray:
+def oscillator_period_s(cfg: CpgActorCriticConfig, dt: float) -> float:
+    """The limit-cycle period of the configured oscillators, at the control step dt."""
+    return measure_period(dt, self_excitation=cfg.self_excitation,
+                          mutual_inhibition=cfg.mutual_inhibition,
+                          time_constant=cfg.time_constant_per_s)[0]
+
+
+def state_phases(oscillator_states: np.ndarray, stretch: np.ndarray, period_s: float) -> np.ndarray:
     """(ω1, ω2, ω3, ω4): the three oscillators' angles and the phase of the body's stretch."""
-    frequency = 2.0 * math.pi / OSCILLATOR_PERIOD_S
+    frequency = 2.0 * math.pi / period_s
     robot_phase = math.atan2(stretch[1] / frequency, stretch[0])
     return np.append(phases(oscillator_states), robot_phase)
 
@@ -195,8 +214,8 @@ def lstd_natural_gradient(
 class Episode:
     """What one episode measured, and the samples the critic needs."""
 
-    rewards: np.ndarray
-    centre_x: np.ndarray  # x1 at t = 0, dt, ..., T
+    rewards: np.ndarray   # camera ẋ1 per control period
+    centre_x: np.ndarray  # true x1 at t = 0, dt, ..., T
     psi: np.ndarray
     phi: np.ndarray
     phi_next: np.ndarray
@@ -215,25 +234,33 @@ def run_episode(
     theta: np.ndarray,
     learner_cfg: CpgActorCriticConfig,
     steps: int,
-    seed_sequence: np.random.SeedSequence,
+    streams: tuple[int, np.random.Generator],
+    period_s: float,
 ) -> Episode:
-    """One episode of the stochastic policy π_θ from a seeded random small CPG state."""
+    """One episode of the stochastic policy π_θ from a seeded random small CPG state.
+
+    streams: (world seed, noise generator) from cpgexp.learning.episode_streams.
+    """
     cfg = learner_cfg
-    world_seed, cpg_seed = seed_sequence.spawn(2)
-    rng = np.random.default_rng(cpg_seed)
-    observation = world.reset(int(world_seed.generate_state(1)[0]))
+    world_seed, rng = streams
+    observation = world.reset(world_seed)
     dt = world.config.control_dt
-    oscillators = TwoNeuronOscillators(rng.normal(0.0, cfg.initial_state_std, size=(2, 3)), dt)
+    oscillators = TwoNeuronOscillators(
+        rng.normal(0.0, cfg.initial_state_std, size=(2, 3)), dt,
+        cfg.self_excitation, cfg.mutual_inhibition, cfg.time_constant_per_s,
+    )
     length = world.mean_head_tail_length_m
 
     rewards, centre_x = np.empty(steps), np.empty(steps + 1)
     psi = np.empty((steps, 6))
     phi = np.empty((steps, cfg.basis_functions))
     phi_next = np.empty_like(phi)
-    centre_x[0] = observation["xyz"][0, 0]
+    centre_x[0] = observation.xyz[0, 0]
+    seen_x = observation.camera_x[0]
     stretch = stretch_state(observation, length)
     features_now = basis_functions(
-        state_phases(oscillators.states, stretch), cfg.basis_functions, cfg.basis_concentration
+        state_phases(oscillators.states, stretch, period_s), cfg.basis_functions,
+        cfg.basis_concentration,
     )
     for t in range(steps):
         features = actor_features(stretch, oscillators.states[:, 0])
@@ -241,25 +268,37 @@ def run_episode(
         psi[t] = compatible_features(u, theta, features, cfg.noise_std)
         phi[t] = features_now
         observation = world.step(actuator_commands(oscillators.step(u)))
-        centre_x[t + 1] = observation["xyz"][0, 0]
-        rewards[t] = (centre_x[t + 1] - centre_x[t]) / dt
+        centre_x[t + 1] = observation.xyz[0, 0]
+        rewards[t] = (observation.camera_x[0] - seen_x) / dt
+        seen_x = observation.camera_x[0]
         stretch = stretch_state(observation, length)
         features_now = basis_functions(
-            state_phases(oscillators.states, stretch), cfg.basis_functions, cfg.basis_concentration
+            state_phases(oscillators.states, stretch, period_s), cfg.basis_functions,
+            cfg.basis_concentration,
         )
         phi_next[t] = features_now
     return Episode(rewards, centre_x, psi, phi, phi_next)
 
 
-# --- summaries and files -------------------------------------------------------------------
+# --- summaries -----------------------------------------------------------------------------
+
+
+def trailing_mean(values: np.ndarray, window: int = PLATEAU_WINDOW) -> np.ndarray:
+    """Mean of each episode and the window − 1 before it (fewer at the start).
+
+    Trailing, over the raw curve: episode k's value uses no later episode, so the read-off
+    cannot be pulled earlier or later by what comes after (a centred 30-episode average
+    moved it from episode 7 to 18 on one run).
+    """
+    values = np.asarray(values, dtype=float)
+    cumulative = np.concatenate([[0.0], np.cumsum(values)])
+    index = np.arange(values.size)
+    low = np.maximum(index + 1 - window, 0)
+    return (cumulative[index + 1] - cumulative[low]) / (index + 1 - low)
 
 
 def centred_moving_average(values: np.ndarray, window: int) -> np.ndarray:
-    """Mean over a window centred on each episode (shrunk at the ends).
-
-    Centred, not trailing, so the smoothed curve does not lag the raw one by half a window
-    when we read off when learning happened.
-    """
+    """Mean over a window centred on each episode (shrunk at the ends): the paper's Fig. 3 line."""
     values = np.asarray(values, dtype=float)
     half_before, half_after = (window - 1) // 2, window // 2
     cumulative = np.concatenate([[0.0], np.cumsum(values)])
@@ -269,154 +308,97 @@ def centred_moving_average(values: np.ndarray, window: int) -> np.ndarray:
     return (cumulative[high] - cumulative[low]) / (high - low)
 
 
-def episode_reaching_fraction_of_plateau(smoothed: np.ndarray, fraction: float = 0.9) -> int | None:
-    """First episode (1-based) where the smoothed curve reaches `fraction` of its plateau.
+def episode_reaching_fraction_of_plateau(raw: np.ndarray, fraction: float = 0.9) -> int | None:
+    """First episode (1-based) whose trailing 5-episode mean of the raw curve reaches
+    `fraction` of the plateau, the mean of the last 10 raw episodes.
 
-    Plateau: mean of the last 10 smoothed values. None if the plateau is not positive
-    (no forward progress to reach a fraction of).
+    None if the plateau is not positive (no forward progress to reach a fraction of).
     """
-    plateau = float(np.mean(smoothed[-10:]))
+    raw = np.asarray(raw, dtype=float)
+    plateau = float(np.mean(raw[-10:]))
     if plateau <= 0.0:
         return None
-    return int(np.flatnonzero(smoothed >= fraction * plateau)[0]) + 1
-
-
-def _write_figures(out_dir: Path, curve_csv: Path, trace_csv: Path, window: int) -> None:
-    """Fig. 3 and Fig. 4 style figures, drawn from the saved CSVs only."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    import pandas as pd
-
-    figures = out_dir / "figures"
-    figures.mkdir(parents=True, exist_ok=True)
-
-    curve = pd.read_csv(curve_csv)
-    fig, ax = plt.subplots(figsize=(6, 4))
-    ax.plot(curve["episode"], curve["mean_reward"], ".", color="0.6", label="episode")
-    smoothed = centred_moving_average(curve["mean_reward"].to_numpy(), window)
-    ax.plot(curve["episode"], smoothed, color="C0", label=f"{window}-episode moving average")
-    ax.set_xlabel("learning episode")
-    ax.set_ylabel("average reward (m/s)")
-    ax.legend()
-    fig.tight_layout()
-    fig.savefig(figures / "learning_curve.png", dpi=120)
-    plt.close(fig)
-
-    trace = pd.read_csv(trace_csv)
-    fig, ax = plt.subplots(figsize=(6, 4))
-    for (phase, seed), group in trace.groupby(["phase", "seed"]):
-        color = "C3" if phase == "before" else "C0"
-        label = f"{phase} learning" if seed == trace["seed"].min() else None
-        ax.plot(group["time_s"], group["x1_m"], color=color, alpha=0.8, label=label)
-    ax.set_xlabel("time (s)")
-    ax.set_ylabel("x1, centre link (m)")
-    ax.legend()
-    fig.tight_layout()
-    fig.savefig(figures / "x1_before_after.png", dpi=120)
-    plt.close(fig)
-
-
-def _write_csv(path: Path, header: list[str], rows: list[list]) -> None:
-    with path.open("w") as f:
-        f.write(",".join(header) + "\n")
-        for row in rows:
-            f.write(",".join(repr(v) if isinstance(v, float) else str(v) for v in row) + "\n")
+    return int(np.flatnonzero(trailing_mean(raw) >= fraction * plateau)[0]) + 1
 
 
 # --- training ------------------------------------------------------------------------------
 
 
-def train(
-    robot_cfg: LooperConfig,
-    learner_cfg: CpgActorCriticConfig,
-    seed: int,
-    out_dir: Path,
-    quick: bool = False,
-    on_episode: Callable[[int, dict], None] | None = None,
-) -> dict:
-    """Learn θ for `episodes` episodes, evaluate π_θ before and after, write results to out_dir.
+def train(cfg, out_dir: Path, log: CsvLog) -> dict:
+    """Learn θ for learner.episodes episodes, evaluate π_θ before and after; log every table.
 
-    Evaluation runs the stochastic policy π_θ that was trained (noise on), so its rewards are
-    comparable with the learning curve. Training episode k uses seed sequence (seed, k); evaluation seed e uses
-    (EVALUATION_STREAM, e) for both policies, so before and after face the same starts and
-    every learner seed is evaluated on the same ones. `quick` caps the run at the config's
-    quick_episodes episodes of quick_episode_s s and quick_evaluation_seeds, for smoke tests.
+    Tables: learning_curve (per episode: mean reward as the camera saw it, true distance,
+    θ before the update, ‖Δθ‖), evaluation (per seed and phase), evaluation_x1 (true x1
+    traces). Evaluation runs the stochastic policy π_θ that was trained (noise on), so its
+    rewards are comparable with the learning curve.
     """
-    if learner_cfg.episode_s > robot_cfg.episode_s:
+    robot_cfg, lc = cfg.robot, cfg.learner
+    if lc.episode_s > robot_cfg.episode_s:
         raise ValueError(
-            f"learner.episode_s = {learner_cfg.episode_s} exceeds robot.episode_s = "
+            f"learner.episode_s = {lc.episode_s} exceeds robot.episode_s = "
             f"{robot_cfg.episode_s}, the world's time limit"
         )
-    episodes, episode_s, evaluation_seeds = (
-        learner_cfg.episodes, learner_cfg.episode_s, learner_cfg.evaluation_seeds
-    )
-    if quick:
-        episodes = min(episodes, learner_cfg.quick_episodes)
-        episode_s = min(episode_s, learner_cfg.quick_episode_s)
-        evaluation_seeds = min(evaluation_seeds, learner_cfg.quick_evaluation_seeds)
-    steps = int(round(episode_s * robot_cfg.control_hz))
-    out_dir = Path(out_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
-
+    # --- seeding: the only place randomness enters (see cpgexp.learning) ----------------
+    train_streams = lambda k: episode_streams(cfg.seed, k)         # noqa: E731 world seed, noise
+    eval_streams = lambda e: episode_streams(EVALUATION_STREAM, e)  # noqa: E731
+    # ------------------------------------------------------------------------------------
+    steps = int(round(lc.episode_s * robot_cfg.control_hz))
+    period_s = oscillator_period_s(lc, robot_cfg.control_dt)
     world = LooperWorld(robot_cfg)
     try:
-        theta = np.array(learner_cfg.initial_theta, dtype=float)
-        curve_rows = []
-        for episode in range(episodes):
-            result = run_episode(world, theta, learner_cfg, steps, np.random.SeedSequence([seed, episode]))
+        theta = np.array(lc.initial_theta, dtype=float)
+        rewards = []
+        for episode in range(lc.episodes):
+            result = run_episode(world, theta, lc, steps, train_streams(episode), period_s)
             w, _ = lstd_natural_gradient(
                 result.psi, result.phi, result.phi_next, result.rewards,
-                learner_cfg.discount, learner_cfg.trace_decay, learner_cfg.ridge,
+                lc.discount, lc.trace_decay, lc.ridge,
             )
-            row = {"episode": episode + 1, "mean_reward": result.mean_reward, "distance_m": result.distance_m}
-            row.update({f"theta_{i + 1}": float(t) for i, t in enumerate(theta)})
-            curve_rows.append(row)
-            theta = theta + learner_cfg.learning_rate * w
-            if on_episode is not None:
-                on_episode(episode, row)
+            step = lc.learning_rate * w
+            rewards.append(result.mean_reward)
+            log("learning_curve", episode=episode + 1, mean_reward=result.mean_reward,
+                distance_m=result.distance_m,
+                **{f"theta_{i + 1}": float(t) for i, t in enumerate(theta)},
+                theta_dw=float(np.linalg.norm(step)))
+            theta = theta + step
 
-        evaluation_rows, trace_rows = [], []
-        for phase, policy in (("before", np.array(learner_cfg.initial_theta)), ("after", theta)):
-            for e in range(evaluation_seeds):
-                result = run_episode(
-                    world, policy, learner_cfg, steps, np.random.SeedSequence([EVALUATION_STREAM, e])
-                )
-                evaluation_rows.append([phase, e, result.distance_m, result.mean_reward])
-                times = np.arange(steps + 1) * robot_cfg.control_dt
-                trace_rows += [[phase, e, float(t), float(x)] for t, x in zip(times, result.centre_x)]
+        distances: dict[str, list[float]] = {"before": [], "after": []}
+        for phase, policy in (("before", np.array(lc.initial_theta)), ("after", theta)):
+            for e in range(lc.evaluation_seeds):
+                result = run_episode(world, policy, lc, steps, eval_streams(e), period_s)
+                distances[phase].append(result.distance_m)
+                log("evaluation", phase=phase, seed=e, distance_m=result.distance_m,
+                    mean_reward=result.mean_reward)
+                for t, x in zip(np.arange(steps + 1) * robot_cfg.control_dt, result.centre_x):
+                    log("evaluation_x1", phase=phase, seed=e, time_s=float(t), x1_m=float(x))
     finally:
         world.close()
 
-    curve_header = ["episode", "mean_reward", "distance_m"] + [f"theta_{i}" for i in range(1, 7)]
-    _write_csv(out_dir / "learning_curve.csv", curve_header, [[r[k] for k in curve_header] for r in curve_rows])
-    _write_csv(out_dir / "evaluation.csv", ["phase", "seed", "distance_m", "mean_reward"], evaluation_rows)
-    _write_csv(out_dir / "evaluation_x1.csv", ["phase", "seed", "time_s", "x1_m"], trace_rows)
-
-    rewards = np.array([r["mean_reward"] for r in curve_rows])
-    smoothed = centred_moving_average(rewards, learner_cfg.moving_average_episodes)
-    distances = {p: [r[2] for r in evaluation_rows if r[0] == p] for p in ("before", "after")}
+    rewards = np.array(rewards)
     summary = {
-        "seed": seed,
-        "quick": quick,
-        "episodes": episodes,
-        "episode_s": episode_s,
-        "theta_initial": list(learner_cfg.initial_theta),
+        "seed": cfg.seed,
+        "episodes": lc.episodes,
+        "episode_s": lc.episode_s,
+        "oscillator_period_s": period_s,
+        "theta_initial": list(lc.initial_theta),
         "theta_learned": theta.tolist(),
-        "theta_paper_learned": list(PAPER_LEARNED_THETA),
         "mean_reward_first_10": float(np.mean(rewards[:10])),
         "mean_reward_last_10": float(np.mean(rewards[-10:])),
-        "episode_90pct_plateau": episode_reaching_fraction_of_plateau(smoothed),
+        "episode_90pct_plateau": episode_reaching_fraction_of_plateau(rewards),
         "evaluation_distance_before_m": float(np.mean(distances["before"])),
         "evaluation_distance_after_m": float(np.mean(distances["after"])),
+        "evaluation_improved_seeds": int(sum(a > b for a, b in zip(distances["after"],
+                                                                   distances["before"]))),
     }
     params = {
         **summary,
+        "paper_reference_not_measured": {
+            "theta_initial": list(PAPER_INITIAL_THETA),
+            "theta_after_100_episodes": list(PAPER_REPORTED_THETA_AFTER_100),
+            "note": "printed in Makino et al. for their robot; not a result of this run",
+        },
         "robot": dataclasses.asdict(robot_cfg),
-        "learner": {**dataclasses.asdict(learner_cfg), "initial_theta": list(learner_cfg.initial_theta)},
+        "learner": {**dataclasses.asdict(lc), "initial_theta": list(lc.initial_theta)},
     }
-    (out_dir / "params.json").write_text(json.dumps(params, indent=2) + "\n")
-    _write_figures(out_dir, out_dir / "learning_curve.csv", out_dir / "evaluation_x1.csv",
-                   learner_cfg.moving_average_episodes)
+    (Path(out_dir) / "params.json").write_text(json.dumps(params, indent=2) + "\n")
     return summary

@@ -1,7 +1,7 @@
 """Neural-network actor-critic (NNRL) walking control of the 3-link biped (paper biped-3link-nnrl.md).
 
 Read top to bottom: config → controller (eq. 6) → the two perceptrons → one episode →
-train() → evaluation, Poincaré map and figures.
+train() → summary. Figures: cpgexp.report draws them from the CSVs this module logs.
 
 Controller (eq. 6). u = −P(θ − θ_d) − K(θ̇ − θ̇_d) with P = diag(0, p_swing, p_torso) and
 K = diag(0, k_swing, k_torso): the unactuated stance angle θ1 gets no gain, as in the paper's
@@ -10,84 +10,99 @@ produce exactly it are u2 = Q2 (on the swing leg) and u1 = −Q3 − Q2 (the tor
 θ̇_d = 0.
 
 Actor. A three-layer perceptron (input, tanh hidden, tanh output) maps the post-impact state
-to the desired angles (θ2_d, θ3_d) = max_target_rad · μ, held for that walking step: the
-paper's agent "alternates the control constants in each step". Exploration adds Gaussian
-noise of std σ (decaying linearly) to μ. The gains stay fixed: the desired values alone are
-enough to walk, and fewer outputs learn faster. An untrained actor outputs μ ≈ 0 — swing leg
-vertical, torso upright — which never puts the swing foot ahead, so the robot falls.
+to its decision for that walking step, held until the next heel strike (the paper's agent
+"alternates the control constants in each step"):
+- learn_gains=false: the desired angles (θ2_d, θ3_d) = max_target_rad · a, fixed gains;
+- learn_gains=true: the four gains (p_swing, k_swing, p_torso, k_torso), each its nominal
+  value times softplus(GAIN_SLOPE · a)/ln 2, bounded by max_gain_factor (a = 0 gives the
+  nominal gains), together with θ_d (learn_targets=true) or with θ_d held at
+  fixed_targets_rad.
+Exploration adds Gaussian noise of std σ (decaying linearly) to the tanh output μ. An
+untrained actor outputs μ ≈ 0 — swing leg vertical, torso upright — which never puts the
+swing foot ahead, so the robot falls.
 
 Critic. A three-layer perceptron (tanh hidden, linear output) learns V(s) by TD(0); its TD
-error δ = r + γ V(s') − V(s) updates both nets online after every walking step, the actor
-along δ σ²∇ log π(a|s) = δ (a − μ) (Gaussian policy, natural-gradient scaling). One walking step is one decision, so credit need not
-travel through hundreds of control ticks.
+error δ = r + γ V(s') − V(s) updates both nets online after every walking step. The actor
+follows δ (a − μ) = δ σ² ∇_μ log π(a|s): the plain policy gradient, scaled by σ² so the step
+size does not grow as σ decays (with the unscaled 1/σ² it did, and the learned gait
+collapsed). That scaled gradient is the natural gradient with respect to the mean action μ
+(the Gaussian's Fisher information in μ is I/σ²), not with respect to the network weights,
+so this is not a natural-gradient method. One walking step is one decision, so credit need
+not travel through hundreds of control ticks.
 
-Reward (why). Per completed step r = 1 − (rms θ3 over the step / torso_scale_rad)²; a fall
-gives −fall_penalty and ends the episode. The paper rewards the torso's closeness to the
-vertical; on flat ground, however, an upright torso gives no propulsion (the walker is
-powered by leaning the torso forward, which pushes the stance leg on), so a pure torso reward
-is maximised by falling early. The +1 per step (survival) makes walking worth it and the
-quadratic term keeps the torso as upright as walking allows. torso_scale_rad = 0.8 keeps that
-term gentle: with 0.4 (measured, seed 0) it pulled the lean down to the edge where the gait
-stops being self-sustaining, and the learned walk collapsed after iteration ~110. No explicit progress term is
-needed: a step only counts when the swing foot lands ahead of the stance foot with the stance
-leg past min_step_rad, so every rewarded step moves the robot forward.
+Objective (learner.objective).
+- torso (default, the paper's: "minimize the angle between the torso and the vertical"):
+  every control tick earns −θ3², averaged over the step's ticks, so a step's reward is
+  −(rms θ3 over the step)²; a fall ends the episode with −fall_penalty. Averaging, not
+  summing: an episode is a number of steps, and a sum (or ∫θ3² dt) over it pays for fewer
+  ticks when the steps are shorter, so it rewards walking fast — measured (seed 0), the
+  summed objective learned to lean the torso 0.51 rad, the bound of θ_d. A fall must cost
+  more than walking on does (without the penalty, ending the episode early would be the
+  best way to stop paying): 2 is more than 30 steps at a 0.25 rad lean cost.
+- survival (the earlier reward, kept for comparison): per completed step
+  1 − (rms θ3 / torso_scale_rad)², a fall −fall_penalty. The +1 per step dominates, so the
+  learned gait leans as far as walking likes.
+A step only counts when the swing leg is ahead and the stance leg past min_step_rad, so
+every counted step moves the robot forward.
 """
 
 from __future__ import annotations
 
 import copy
-import csv
 import dataclasses
-import json
 import math
-import time
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Callable
 
 import numpy as np
 
 from cpgexp.config import check_range
+from cpgexp.learning import EVALUATION_STREAM, CsvLog, episode_streams
+from cpgexp.robots.biped3 import MODELS, Biped3Robot, make_biped3
 
-from cpgexp.robots.biped3 import MODELS, Biped3Config, Biped3Robot, make_biped3
-from cpgexp.robots.biped3_analytic import points
-
+ROBOT = "biped3"
+OBJECTIVES = ("torso", "survival")
+GAINS = ("p_swing", "k_swing", "p_torso", "k_torso")
+GAIN_SLOPE = 2.0  # softplus(2a)/ln 2: a = ±1 gives 3.1 / 0.18 times the nominal gain
 # Typical magnitudes of the post-impact state, so the nets see inputs of order one.
 STATE_SCALE = np.array([0.3, 0.3, 0.3, 1.0, 1.0, 1.0])
 
 
 @dataclass
 class NnrlConfig:
-    """Actor-critic hyper-parameters, controller gains (eq. 6), reward and evaluation."""
+    """Actor-critic hyper-parameters, controller gains (eq. 6), objective and evaluation."""
 
     name: str = "nnrl"
-    iterations: int = 150                # training episodes
-    quick_iterations: int = 6
-    quick_max_steps: int = 8             # walking steps per episode with --quick
+    episodes: int = 150                  # training episodes (the paper's "iterations")
     hidden: int = 16                     # hidden units of each perceptron
     actor_lr: float = 0.1
     critic_lr: float = 0.01
     gamma: float = 0.9                   # discount per walking step
     exploration_std: float = 0.15        # σ of the actor's noise at the start (unit outputs)
-    exploration_std_final: float = 0.02  # σ at the last iteration (linear decay)
+    exploration_std_final: float = 0.02  # σ at the last episode (linear decay)
     init_weight_scale: float = 0.1       # actor output-layer init scale: μ starts near 0
     max_target_rad: float = 0.5          # |θ_d| bound
-    p_swing: float = 200.0               # N m / rad
+    p_swing: float = 200.0               # N m / rad (nominal with learn_gains)
     k_swing: float = 20.0                # N m s / rad
     p_torso: float = 500.0
     k_torso: float = 60.0
-    torso_scale_rad: float = 0.8         # reward: 1 − (rms torso / this)²
+    objective: str = "torso"             # torso | survival
+    torso_scale_rad: float = 0.8         # survival only: 1 − (rms torso / this)²
     fall_penalty: float = 2.0
-    eval_seeds: int = 5
-    eval_seed_offset: int = 1000         # evaluation seeds never seen in training
+    learn_gains: bool = False            # the actor also sets the four gains each step
+    learn_targets: bool = True           # with learn_gains: θ_d learned too, else fixed_targets_rad
+    fixed_targets_rad: list[float] = field(default_factory=lambda: [-0.3, 0.1])
+    max_gain_factor: float = 3.0         # learned gains stay below this times nominal
+    evaluation_seeds: int = 5
     eval_models: list[str] = field(default_factory=lambda: ["analytic", "pybullet"])
-    walk_steps: int = 20                 # "walks": at least this many steps
+    walk_steps: int = 30                 # "walks": this many steps (capped by robot.max_steps), no fall
+    quick_overrides: list[str] = field(default_factory=lambda: [
+        "learner.episodes=40", "learner.evaluation_seeds=3", "learner.eval_models=[analytic]",
+        "robot.max_steps=10"])
 
     def __post_init__(self) -> None:
-        for name, low, high in (("iterations", 1, 1e6), ("quick_iterations", 1, 1e4),
-                                ("quick_max_steps", 1, 1e4), ("hidden", 1, 4096),
-                                ("eval_seeds", 1, 1000), ("eval_seed_offset", 0, 1e9),
-                                ("walk_steps", 1, 1e6)):
+        for name, low, high in (("episodes", 1, 1e6), ("hidden", 1, 4096),
+                                ("evaluation_seeds", 1, 1000), ("walk_steps", 1, 1e6)):
             check_range(self, name, low, high)
             if not isinstance(getattr(self, name), int):
                 raise ValueError(f"NnrlConfig.{name}={getattr(self, name)!r} must be an integer")
@@ -96,20 +111,45 @@ class NnrlConfig:
             check_range(self, name, 0.0, 10.0, low_open=True)
         check_range(self, "gamma", 0.0, 1.0)
         check_range(self, "exploration_std_final", 0.0, self.exploration_std)
-        for name in ("p_swing", "k_swing", "p_torso", "k_torso"):
+        for name in GAINS:
             check_range(self, name, 0.0, 1e5)
         check_range(self, "fall_penalty", 0.0, 1e3)
+        check_range(self, "max_gain_factor", 0.0, 100.0, low_open=True)
+        if self.objective not in OBJECTIVES:
+            raise ValueError(f"NnrlConfig.objective={self.objective!r} is not valid; "
+                             f"valid: {', '.join(OBJECTIVES)}")
+        if len(self.fixed_targets_rad) != 2 or any(abs(t) > self.max_target_rad
+                                                   for t in self.fixed_targets_rad):
+            raise ValueError(f"NnrlConfig.fixed_targets_rad={list(self.fixed_targets_rad)!r} is not "
+                             f"valid; valid: [swing, torso] within ±max_target_rad")
         bad = [m for m in self.eval_models if m not in MODELS]
         if bad or not self.eval_models:
-            raise ValueError(f"NnrlConfig.eval_models={self.eval_models!r} is not valid; "
+            raise ValueError(f"NnrlConfig.eval_models={list(self.eval_models)!r} is not valid; "
                              f"valid: a non-empty list of {', '.join(MODELS)}")
+
+    @property
+    def outputs(self) -> int:
+        """Actor outputs: θ_d (2), the gains (4), or both."""
+        return 2 if not self.learn_gains else 4 + 2 * self.learn_targets
 
 
 # --------------------------------------------------------------------------- controller
-def pd_torques(x: np.ndarray, target: np.ndarray, cfg: NnrlConfig) -> np.ndarray:
+def decision(a: np.ndarray, cfg: NnrlConfig) -> tuple[np.ndarray, np.ndarray]:
+    """The actor's output a as (gains (p_swing, k_swing, p_torso, k_torso), θ_d (swing, torso))."""
+    nominal = np.array([getattr(cfg, g) for g in GAINS])
+    if not cfg.learn_gains:
+        return nominal, cfg.max_target_rad * a
+    factor = np.logaddexp(0.0, GAIN_SLOPE * a[:4]) / math.log(2.0)
+    gains = nominal * np.minimum(factor, cfg.max_gain_factor)
+    target = cfg.max_target_rad * a[4:6] if cfg.learn_targets else np.asarray(cfg.fixed_targets_rad)
+    return gains, target
+
+
+def pd_torques(x: np.ndarray, target: np.ndarray, gains: np.ndarray) -> np.ndarray:
     """Eq. 6 on (θ2, θ3) with θ̇_d = 0, as motor torques (u1, u2)."""
-    q2 = -cfg.p_swing * (x[1] - target[0]) - cfg.k_swing * x[4]
-    q3 = -cfg.p_torso * (x[2] - target[1]) - cfg.k_torso * x[5]
+    p2, k2, p3, k3 = gains
+    q2 = -p2 * (x[1] - target[0]) - k2 * x[4]
+    q3 = -p3 * (x[2] - target[1]) - k3 * x[5]
     return np.array([-q3 - q2, q2])
 
 
@@ -153,131 +193,150 @@ def _features(x: np.ndarray) -> np.ndarray:
 
 
 # --------------------------------------------------------------------------- one episode
+def _flat(net: MLP) -> np.ndarray:
+    return np.concatenate([v.ravel() for v in net.params.values()])
+
+
 def run_episode(robot: Biped3Robot, actor: MLP, cfg: NnrlConfig, seed: int, max_steps: int,
                 rng: np.random.Generator | None = None, sigma: float = 0.0,
                 critic: MLP | None = None, record: bool = False) -> dict:
     """Walk until a fall or max_steps heel strikes; learn online if a critic is given.
 
-    Returns the episode's numbers; with record=True also every control tick and every
-    post-impact state (the Poincaré section).
+    Returns the episode's numbers; with record=True also every control tick (torques as
+    applied, after clipping) and every post-impact state (the Poincaré section).
     """
-    x = robot.reset(seed)
+    obs = robot.reset(seed)
+    x = obs.state
     ret = disc = 0.0
     n_decisions = 0
     deltas: list[float] = []
-    targets: list[np.ndarray] = []
+    decisions: list[np.ndarray] = []
     ticks: list[list[float]] = []
     posts = [x.copy()]
+    torso_sq_all, n_all = 0.0, 0
     max_torso = abs(x[2])
-    fell = False
-    while robot.steps < max_steps and not fell:
+    actor_before = _flat(actor)
+    critic_before = _flat(critic) if critic is not None else None
+    while obs.steps < max_steps and not obs.fallen:
         s = _features(x)
         mu, a_cache = actor.forward(s)
         a = mu + sigma * rng.standard_normal(mu.shape) if sigma > 0 else mu
-        target = cfg.max_target_rad * a
-        targets.append(target)
-        torso_sq, n_ticks, impact = 0.0, 0, False
-        while not impact and not fell:
-            u = pd_torques(x, target, cfg)
+        gains, target = decision(a, cfg)
+        decisions.append(np.concatenate([gains, target]))
+        torso_sq, n_ticks = 0.0, 0
+        while True:
+            obs = robot.step(pd_torques(x, target, gains))
+            x = obs.state
             if record:
-                ticks.append([robot.time_s, robot.steps, robot.stance_foot_x, *x, *u])
-            x, impact = robot.step(u)
+                ticks.append([obs.time_s, obs.steps, obs.stance_foot_x, *x, *obs.torques])
+            if obs.fallen:
+                break
             torso_sq += x[2] ** 2
             n_ticks += 1
             max_torso = max(max_torso, abs(x[2]))
-            fell = robot.fallen
-        if fell:
-            r = -cfg.fall_penalty
+            if obs.impact:
+                break
+        torso_sq_all += torso_sq
+        n_all += n_ticks
+        mean_sq = torso_sq / max(n_ticks, 1)
+        if obs.fallen:
+            r = -cfg.fall_penalty - (mean_sq if cfg.objective == "torso" else 0.0)
+        elif cfg.objective == "torso":
+            r = -mean_sq
         else:
-            r = 1.0 - (torso_sq / n_ticks) / cfg.torso_scale_rad**2
+            r = 1.0 - mean_sq / cfg.torso_scale_rad**2
+        if not obs.fallen:
             posts.append(x.copy())
         disc += cfg.gamma**n_decisions * r
         ret += r
         n_decisions += 1
         if critic is not None:
             v, c_cache = critic.forward(s)
-            v_next = 0.0 if fell else critic.forward(_features(x))[0][0]
+            v_next = 0.0 if obs.fallen else critic.forward(_features(x))[0][0]
             delta = r + cfg.gamma * v_next - v[0]
             critic.ascend(critic.backward(c_cache, np.array([delta])), cfg.critic_lr)
-            # σ² ∇_μ log π = a − μ: the natural gradient of the Gaussian mean, so the step
-            # size does not grow as σ decays (with 1/σ² it did, and the learned gait collapsed).
             actor.ascend(actor.backward(a_cache, delta * (a - mu)), cfg.actor_lr)
             deltas.append(abs(delta))
-    out = {"return": ret, "discounted_return": disc, "steps_walked": robot.steps,
-           "fell": fell, "max_abs_torso_rad": max_torso, "distance_m": robot.stance_foot_x,
-           "walk_time_s": robot.time_s,
-           "mean_swing_target_rad": float(np.mean([t[0] for t in targets])),
-           "mean_torso_target_rad": float(np.mean([t[1] for t in targets])),
-           "mean_abs_td_error": float(np.mean(deltas)) if deltas else 0.0}
+    chosen = np.mean(decisions, axis=0)
+    out = {"return": ret, "discounted_return": disc, "steps_walked": obs.steps,
+           "fell": obs.fallen, "rms_torso_rad": math.sqrt(torso_sq_all / max(n_all, 1)),
+           "max_abs_torso_rad": max_torso, "distance_m": obs.stance_foot_x,
+           "walk_time_s": obs.time_s,
+           **{f"mean_{g}": float(v) for g, v in zip(GAINS, chosen[:4])},
+           "mean_swing_target_rad": float(chosen[4]), "mean_torso_target_rad": float(chosen[5]),
+           "mean_abs_td_error": float(np.mean(deltas)) if deltas else 0.0,
+           "actor_dw": float(np.linalg.norm(_flat(actor) - actor_before)),
+           "critic_dw": (float(np.linalg.norm(_flat(critic) - critic_before))
+                         if critic is not None else 0.0)}
     if record:
         out["ticks"], out["posts"] = ticks, posts
     return out
 
 
 # --------------------------------------------------------------------------- training
-def train(robot_cfg: Biped3Config, learner_cfg: NnrlConfig, seed: int, out_dir: Path,
-          quick: bool = False, on_iteration: Callable[[int, dict], None] | None = None) -> dict:
-    """Train on robot_cfg.model, evaluate before/after on learner_cfg.eval_models, write out_dir."""
-    t0 = time.perf_counter()
-    cfg = learner_cfg
-    out_dir = Path(out_dir)
-    (out_dir / "figures").mkdir(parents=True, exist_ok=True)
-    iterations = cfg.quick_iterations if quick else cfg.iterations
-    max_steps = min(robot_cfg.max_steps, cfg.quick_max_steps) if quick else robot_cfg.max_steps
+EVALUATION_COLUMNS = ("steps_walked", "fell", "rms_torso_rad", "max_abs_torso_rad", "distance_m",
+                      "walk_time_s")
+TICK_COLUMNS = ("t_s", "step", "stance_foot_x", "theta1", "theta2", "theta3", "dtheta1",
+                "dtheta2", "dtheta3", "u1", "u2")
 
-    rng = np.random.default_rng(seed)
-    actor = MLP(6, cfg.hidden, 2, rng, out_tanh=True, out_scale=cfg.init_weight_scale)
-    critic = MLP(6, cfg.hidden, 1, rng, out_tanh=False)
+
+def train(cfg, out_dir: Path, log: CsvLog) -> dict:
+    """Train on cfg.robot.model, evaluate before/after on learner.eval_models; log every table.
+
+    Tables: learning_curve (one row per episode: returns, steps, torso statistics, the mean
+    decision, ‖Δw‖ of actor and critic), evaluation, poincare, trajectory (one evaluation
+    seed per phase and model, torques as applied). params.npz holds the trained nets.
+    """
+    robot_cfg, lc = cfg.robot, cfg.learner
+    max_steps = robot_cfg.max_steps
+    # --- seeding: the only place randomness enters (see cpgexp.learning) ----------------
+    init_rng = np.random.default_rng(cfg.seed)                     # initial weights
+    train_streams = lambda k: episode_streams(cfg.seed, k)         # noqa: E731 world seed, noise
+    eval_streams = lambda e: episode_streams(EVALUATION_STREAM, e)  # noqa: E731
+    # ------------------------------------------------------------------------------------
+    actor = MLP(6, lc.hidden, lc.outputs, init_rng, out_tanh=True, out_scale=lc.init_weight_scale)
+    critic = MLP(6, lc.hidden, 1, init_rng, out_tanh=False)
     untrained = copy.deepcopy(actor)
 
     curve = []
     robot = make_biped3(robot_cfg)
     try:
-        for it in range(iterations):
-            frac = it / max(iterations - 1, 1)
-            sigma = cfg.exploration_std + frac * (cfg.exploration_std_final - cfg.exploration_std)
-            ep = run_episode(robot, actor, cfg, seed=seed * 100_003 + it, max_steps=max_steps,
-                             rng=rng, sigma=sigma, critic=critic)
-            row = {"iteration": it, **ep, "exploration_std": sigma}
+        for k in range(lc.episodes):
+            sigma = lc.exploration_std + k / max(lc.episodes - 1, 1) * (
+                lc.exploration_std_final - lc.exploration_std)
+            world_seed, noise = train_streams(k)
+            ep = run_episode(robot, actor, lc, world_seed, max_steps, noise, sigma, critic)
+            row = {"episode": k + 1, **ep, "exploration_std": sigma}
             curve.append(row)
-            if on_iteration is not None:
-                on_iteration(it, row)
+            log("learning_curve", **row)
     finally:
         robot.close()
-    _write_csv(out_dir / "learning_curve.csv", curve)
-    np.savez(out_dir / "params.npz", **{f"actor_{k}": v for k, v in actor.params.items()},
+    np.savez(Path(out_dir) / "params.npz", **{f"actor_{k}": v for k, v in actor.params.items()},
              **{f"critic_{k}": v for k, v in critic.params.items()},
-             state_scale=STATE_SCALE, max_target_rad=cfg.max_target_rad)
+             state_scale=STATE_SCALE, max_target_rad=lc.max_target_rad)
 
-    evaluation, poincare, trajectory = [], [], []
-    eval_seeds = [cfg.eval_seed_offset + i for i in range(cfg.eval_seeds)]
-    for model in cfg.eval_models:
+    evaluation, poincare = [], []
+    for model in lc.eval_models:
         robot = make_biped3(dataclasses.replace(robot_cfg, model=model))
         try:
             for phase, net in (("before", untrained), ("after", actor)):
-                for s in eval_seeds:
-                    ep = run_episode(robot, net, cfg, seed=s, max_steps=max_steps, record=True)
-                    evaluation.append({"phase": phase, "model": model, "seed": s,
-                                       **{k: ep[k] for k in ("steps_walked", "fell",
-                                                              "max_abs_torso_rad", "distance_m",
-                                                              "walk_time_s")}})
+                for e in range(lc.evaluation_seeds):
+                    ep = run_episode(robot, net, lc, eval_streams(e)[0], max_steps, record=True)
+                    row = {"phase": phase, "model": model, "seed": e,
+                           **{k: ep[k] for k in EVALUATION_COLUMNS}}
+                    evaluation.append(row)
+                    log("evaluation", **row)
                     if phase == "after":
-                        poincare += _poincare_rows(model, s, ep["posts"])
-                    if s == eval_seeds[0]:
-                        trajectory += [[phase, model, s, *t] for t in ep["ticks"]]
+                        for p in _poincare_rows(model, e, ep["posts"]):
+                            poincare.append(p)
+                            log("poincare", **p)
+                    if e == 0:
+                        for t in ep["ticks"]:
+                            log("trajectory", phase=phase, model=model, seed=e,
+                                **dict(zip(TICK_COLUMNS, t)))
         finally:
             robot.close()
-    _write_csv(out_dir / "evaluation.csv", evaluation)
-    _write_csv(out_dir / "poincare.csv", poincare)
-    cols = ["phase", "model", "seed", "t_s", "step", "stance_foot_x", "theta1", "theta2",
-            "theta3", "dtheta1", "dtheta2", "dtheta3", "u1", "u2"]
-    _write_csv(out_dir / "trajectory.csv", [dict(zip(cols, t)) for t in trajectory])
-    plot_figures(out_dir, robot_cfg)
-
-    summary = _summary(curve, evaluation, poincare, cfg, max_steps)
-    summary["wall_s"] = time.perf_counter() - t0
-    (out_dir / "summary.json").write_text(json.dumps(summary, indent=2))
-    return summary
+    return _summary(curve, evaluation, poincare, lc, max_steps)
 
 
 def _poincare_rows(model: str, seed: int, posts: list[np.ndarray]) -> list[dict]:
@@ -295,89 +354,26 @@ def _poincare_rows(model: str, seed: int, posts: list[np.ndarray]) -> list[dict]
 
 def _summary(curve: list[dict], evaluation: list[dict], poincare: list[dict],
              cfg: NnrlConfig, max_steps: int) -> dict:
-    """The numbers the issue's 'Done when' asks for."""
-    out: dict = {"iterations": len(curve),
-                 "first_full_episode": next((r["iteration"] for r in curve
+    """The numbers the issue's 'Done when' asks for; `walked` = walk_steps (capped by the
+    episode's max_steps) without a fall, so a --quick run's 10-step episodes can count."""
+    walk_steps = min(cfg.walk_steps, max_steps)
+    out: dict = {"objective": cfg.objective, "learn_gains": cfg.learn_gains,
+                 "episodes": len(curve), "walk_steps": walk_steps,
+                 "first_full_episode": next((r["episode"] for r in curve
                                              if r["steps_walked"] >= max_steps), None),
                  "final_return_mean10": float(np.mean([r["return"] for r in curve[-10:]]))}
     for model in cfg.eval_models:
         for phase in ("before", "after"):
             rows = [e for e in evaluation if e["model"] == model and e["phase"] == phase]
             key = f"{phase}_{model}"
-            out[f"{key}_walked"] = sum(e["steps_walked"] >= cfg.walk_steps for e in rows)
+            out[f"{key}_walked"] = sum(e["steps_walked"] >= walk_steps and not e["fell"]
+                                       for e in rows)
             out[f"{key}_fell"] = sum(e["fell"] for e in rows)
             out[f"{key}_steps"] = [e["steps_walked"] for e in rows]
-            out[f"{key}_max_abs_torso_rad"] = max(e["max_abs_torso_rad"] for e in rows)
+            out[f"{key}_rms_torso_rad"] = float(np.mean([e["rms_torso_rad"] for e in rows]))
+            out[f"{key}_max_abs_torso_rad"] = float(max(e["max_abs_torso_rad"] for e in rows))
         d = [[p["dist_prev"] for p in poincare if p["model"] == model and p["seed"] == s
               and p["step"] > 0] for s in sorted({p["seed"] for p in poincare})]
         ratios = [b / a for ds in d for a, b in zip(ds[:-1], ds[1:]) if a > 1e-12]
         out[f"poincare_{model}_median_ratio"] = float(np.median(ratios)) if ratios else None
-        out[f"poincare_{model}_first_last_dist"] = [[ds[0], ds[-1]] for ds in d if ds]
     return out
-
-
-def _write_csv(path: Path, rows: list[dict]) -> None:
-    with open(path, "w", newline="") as f:
-        if not rows:
-            return
-        writer = csv.DictWriter(f, fieldnames=list(rows[0]))
-        writer.writeheader()
-        writer.writerows(rows)
-
-
-# --------------------------------------------------------------------------- figures
-def plot_figures(out_dir: Path, robot_cfg: Biped3Config | None = None) -> None:
-    """Learning curve, torso portrait and stick figures, drawn from the CSVs in out_dir."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    import pandas as pd
-
-    out_dir = Path(out_dir)
-    fig_dir = out_dir / "figures"
-    fig_dir.mkdir(exist_ok=True)
-    p = (robot_cfg or Biped3Config()).params
-
-    curve = pd.read_csv(out_dir / "learning_curve.csv")
-    fig, ax = plt.subplots(figsize=(6, 3.5))
-    ax.plot(curve["iteration"], curve["discounted_return"], label="discounted return")
-    ax.plot(curve["iteration"], curve["return"], alpha=0.6, label="return")
-    ax.set_xlabel("iteration (episode)")
-    ax.set_ylabel("reward")
-    ax2 = ax.twinx()
-    ax2.plot(curve["iteration"], curve["steps_walked"], color="grey", lw=0.8, ls=":")
-    ax2.set_ylabel("steps walked", color="grey")
-    ax.legend(loc="lower right")
-    fig.tight_layout()
-    fig.savefig(fig_dir / "learning_curve.png", dpi=120)
-    plt.close(fig)
-
-    traj = pd.read_csv(out_dir / "trajectory.csv")
-    fig, ax = plt.subplots(figsize=(5, 4))
-    for (phase, model), g in traj.groupby(["phase", "model"]):
-        ax.plot(g["theta3"], g["dtheta3"], lw=0.8, alpha=1.0 if phase == "after" else 0.4,
-                label=f"{phase}, {model}")
-    ax.set_xlabel("torso angle θ3 [rad]")
-    ax.set_ylabel("torso rate θ̇3 [rad/s]")
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(fig_dir / "torso_portrait.png", dpi=120)
-    plt.close(fig)
-
-    walk = traj[traj["phase"] == "after"]
-    walk = walk[walk["model"] == walk["model"].iloc[0]] if len(walk) else walk
-    fig, ax = plt.subplots(figsize=(10, 2.8))
-    for i in range(0, len(walk), 20):
-        row = walk.iloc[i]
-        th = row[["theta1", "theta2", "theta3"]].to_numpy(dtype=float)
-        pts = points(p, th, foot=np.array([row["stance_foot_x"], 0.0]))
-        for a, b, color in (("stance_foot", "hip", "C0"), ("hip", "swing_foot", "C1"),
-                            ("hip", "torso", "k")):
-            ax.plot([pts[a][0], pts[b][0]], [pts[a][1], pts[b][1]], color=color, lw=0.8)
-    ax.axhline(0.0, color="grey", lw=0.5)
-    ax.set_aspect("equal")
-    ax.set_xlabel("x [m]")
-    ax.set_title("after training (stance leg blue, swing leg orange, torso black)")
-    fig.tight_layout()
-    fig.savefig(fig_dir / "stick_figures.png", dpi=120)
-    plt.close(fig)

@@ -3,14 +3,20 @@
 `AnalyticBiped3` integrates the paper's equations (biped3_analytic.py); `PyBulletBiped3`
 simulates urdf/biped3.urdf. Both follow the paper's contact model: the stance foot is a pivot
 (in PyBullet a point-to-point constraint), the swing leg may pass the ground at mid-stance
-(the paper moves it out of the plane), and heel strike happens when the swing foot comes down
-to ground level ahead of the stance foot. At heel strike the analytic model applies the
+(the paper moves it out of the plane), and heel strike happens when the stance angle θ1
+reaches `strike_stance_rad` with the swing leg ahead (the paper: "the swing leg enters the
+plane of the motion when the angle of the stance leg attains a given desired value"), or,
+with `strike_stance_rad: null`, when the swing foot comes down to ground level ahead of the
+stance foot. With the stance trigger the swing foot need not be at ground level: the new
+pivot is placed where the foot is (the contact model has no ground, only the pivot), and
+the mismatch is reported as `strike_height_m`. At heel strike the analytic model applies the
 rigid impact map (eq. 3-4); PyBullet moves the pivot constraint to the new foot and lets its
 constraint solver compute the impulse, which is the same velocity-level problem.
 
-Observations are always in the paper's labels, obs = (θ1, θ2, θ3, θ̇1, θ̇2, θ̇3): stance leg,
-swing leg, torso; absolute angles to the vertical, clockwise positive. Torques are
-(u1, u2): torso on stance leg, torso on swing leg.
+The world contract: `reset(seed) -> Biped3Obs`, `step(torques) -> Biped3Obs`, `close()`.
+Obs states are in the paper's labels, (θ1, θ2, θ3, θ̇1, θ̇2, θ̇3): stance leg, swing leg,
+torso; absolute angles to the vertical, clockwise positive. Torques are (u1, u2): torso on
+stance leg, torso on swing leg; the obs carries them as applied, after clipping.
 """
 
 from __future__ import annotations
@@ -18,6 +24,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Optional
 
 import numpy as np
 
@@ -58,6 +65,7 @@ class Biped3Config:
     init_jitter_rad_s: float = 0.15      # uniform ± on each rate, per seed
     max_steps: int = 30                  # walking steps per episode
     max_step_s: float = 2.0              # a step lasting longer counts as a fall (stalled)
+    strike_stance_rad: Optional[float] = 0.2  # heel strike when θ1 reaches this; None: foot height
     min_step_rad: float = 0.05           # heel strike needs θ1 > this and θ2 < −this
     fall_torso_rad: float = 1.0          # |θ3| beyond this is a fall
     fall_leg_rad: float = 1.2            # |θ1| beyond this is a fall (hip near the ground)
@@ -91,6 +99,8 @@ class Biped3Config:
         if not isinstance(self.max_steps, int):
             raise ValueError(f"Biped3Config.max_steps={self.max_steps!r} must be an integer")
         check_range(self, "min_step_rad", 0.0, 1.0)
+        if self.strike_stance_rad is not None:
+            check_range(self, "strike_stance_rad", self.min_step_rad, 1.0, low_open=True)
 
     @property
     def params(self) -> am.BipedParams:
@@ -112,6 +122,20 @@ class Biped3Config:
         return np.concatenate([[th1, -th1, th3], rates])
 
 
+@dataclass
+class Biped3Obs:
+    """What one control period ends with."""
+
+    state: np.ndarray          # (θ1, θ2, θ3, θ̇1, θ̇2, θ̇3), paper labels
+    impact: bool               # a heel strike ended this period (state is post-impact)
+    fallen: bool
+    steps: int                 # heel strikes so far
+    time_s: float
+    stance_foot_x: float       # m, the current pivot
+    torques: np.ndarray        # (u1, u2) as applied, after clipping [N m]
+    strike_height_m: float     # swing-foot height at the last heel strike (0 with the height trigger)
+
+
 class Biped3Robot:
     """Common episode bookkeeping: Gymnasium-like reset/step, heel strikes, falls."""
 
@@ -123,25 +147,31 @@ class Biped3Robot:
         self.step_time_s = 0.0
         self.steps = 0
         self.stance_foot_x = 0.0
+        self.strike_height_m = 0.0
 
-    def reset(self, seed: int | None = None, state: np.ndarray | None = None) -> np.ndarray:
+    def reset(self, seed: int | None = None, state: np.ndarray | None = None) -> Biped3Obs:
         """Start an episode from cfg.initial_state(seed), or from an explicit state."""
         x = self.cfg.initial_state(seed) if state is None else np.asarray(state, dtype=float)
         self.time_s = self.step_time_s = 0.0
         self.steps = 0
         self.stance_foot_x = 0.0
+        self.strike_height_m = 0.0
         self._set_state(x)
-        return self.state.copy()
+        return self._obs(False, np.zeros(2))
 
-    def step(self, torques: np.ndarray) -> tuple[np.ndarray, bool]:
-        """Hold the (clipped) torques for one control period, or until heel strike."""
+    def step(self, torques: np.ndarray) -> Biped3Obs:
+        """Hold the clipped torques for one control period, or until heel strike."""
         u = np.clip(np.asarray(torques, dtype=float), -self.cfg.torque_limit_nm,
                     self.cfg.torque_limit_nm)
         impact = self._advance(u, 1.0 / self.cfg.control_hz)
         if impact:
             self.steps += 1
             self.step_time_s = 0.0
-        return self.state.copy(), impact
+        return self._obs(impact, u)
+
+    def _obs(self, impact: bool, u: np.ndarray) -> Biped3Obs:
+        return Biped3Obs(self.state.copy(), bool(impact), self.fallen, self.steps, self.time_s,
+                         self.stance_foot_x, u.copy(), self.strike_height_m)
 
     @property
     def fallen(self) -> bool:
@@ -151,12 +181,19 @@ class Biped3Robot:
                     or abs(th[2]) > self.cfg.fall_torso_rad
                     or self.step_time_s > self.cfg.max_step_s)
 
-    def _strike(self, h_prev: float, h: float, th: np.ndarray) -> bool:
-        """Swing foot comes down to the ground ahead of the hip, the stance leg past min_step_rad.
+    def _crossing(self, th: np.ndarray) -> float:
+        """The trigger's signed distance: it crosses from > 0 to <= 0 at heel strike.
 
-        h also crosses zero when the legs pass each other at mid-stance (θ1 = θ2); requiring
-        θ2 < −min_step_rad keeps that from counting as a step.
+        Stance trigger: strike_stance_rad − θ1. Height trigger: the swing foot's height,
+        which also crosses zero when the legs pass at mid-stance (θ1 = θ2); `_strike`
+        requires θ2 < −min_step_rad so that does not count as a step.
         """
+        if self.cfg.strike_stance_rad is not None:
+            return self.cfg.strike_stance_rad - th[0]
+        return am.swing_foot_height(self.p, th)
+
+    def _strike(self, h_prev: float, h: float, th: np.ndarray) -> bool:
+        """The trigger crosses zero with the stance leg past min_step_rad and the swing leg ahead."""
         return h_prev > 0.0 >= h and th[0] > self.cfg.min_step_rad \
             and th[1] < -self.cfg.min_step_rad
 
@@ -179,15 +216,16 @@ class AnalyticBiped3(Biped3Robot):
     def _advance(self, u: np.ndarray, duration: float) -> bool:
         dt = self.cfg.analytic_dt_s
         x = self.state
-        h_prev = am.swing_foot_height(self.p, x[:3])
+        h_prev = self._crossing(x[:3])
         for _ in range(round(duration / dt)):
             x_new = am.rk4_step(self.p, x, u, dt)
-            h = am.swing_foot_height(self.p, x_new[:3])
+            h = self._crossing(x_new[:3])
             if self._strike(h_prev, h, x_new[:3]):
                 frac = h_prev / (h_prev - h)
                 x_new = am.rk4_step(self.p, x, u, frac * dt)
                 self._tick(frac * dt)
                 self.stance_foot_x += self.p.r * (math.sin(x_new[0]) - math.sin(x_new[1]))
+                self.strike_height_m = am.swing_foot_height(self.p, x_new[:3])
                 self.state, _ = am.impact_map(self.p, x_new)
                 return True
             x, h_prev = x_new, h
@@ -282,6 +320,7 @@ class PyBulletBiped3(Biped3Robot):
                                          [float(at[0]), 0.0, float(at[1])])
         c.changeConstraint(self._pivot, maxForce=1e9)
         self.stance = leg
+        self._pivot_z = float(at[1])
 
     def _set_state(self, x: np.ndarray) -> None:
         c, r = self.client, self.p.r
@@ -305,17 +344,18 @@ class PyBulletBiped3(Biped3Robot):
     def _advance(self, u: np.ndarray, duration: float) -> bool:
         dt, r = self.cfg.pybullet_dt_s, self.p.r
         x, hip = self._read()
-        h_prev = hip[1] - r * math.cos(x[1])
+        h_prev = self._crossing(x[:3])
         for _ in range(round(duration / dt)):
             self._apply(u)
             self.client.stepSimulation()
             self.time_s += dt
             self.step_time_s += dt
             x, hip = self._read()
-            h = hip[1] - r * math.cos(x[1])
+            h = self._crossing(x[:3])
             if self._strike(h_prev, h, x[:3]):
                 foot = hip - r * np.array([math.sin(x[1]), math.cos(x[1])])
                 self.stance_foot_x = float(foot[0])
+                self.strike_height_m = float(foot[1] - self._pivot_z)
                 self._pin(self._legs()[1], foot)
                 self._apply(u)  # one more step lets the constraint solver deliver the impulse
                 self.client.stepSimulation()

@@ -7,14 +7,21 @@ every link rolls on passive wheels, so an unclamped body just oscillates about i
 of mass. Which direction the robot goes is therefore set entirely by the phase of the two
 leg oscillators relative to the body oscillator, which is what the learner tunes.
 
-`LooperWorld.step` takes the three binary actuator commands of the paper's experiment
-(body, front legs, hind legs), holds them for one control period of `physics_substeps`
-physics steps and returns what the simulator measures: positions and velocities of the
-centre, head and tail links (paper x_1, x_2, x_3).
+The world contract: `reset(seed) -> LooperObs`, `step(commands) -> LooperObs`, `close()`.
+`step` takes the three binary actuator commands of the paper's experiment (body, front legs,
+hind legs) and holds them for one control period of `physics_substeps` physics steps. The
+obs carries the true positions and velocities of the centre, head and tail links (paper
+x_1, x_2, x_3), for evaluation, and what a camera above the field sees of their x, for the
+learner: the paper's robot "possesses no sensors to measure its position", a USB camera
+does. The camera takes a frame every control period (camera_hz = 0) or at camera_hz, adds
+Gaussian noise of std obs_noise_m to each position, and delivers it obs_delay_steps control
+periods late; its velocities are differences of consecutive frames, as a camera's must be.
+With the defaults (0, 0, 0) it sees the true positions at once.
 """
 
 from __future__ import annotations
 
+from collections import deque
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -60,6 +67,10 @@ class LooperConfig:
     control_hz: float = 20.0
     physics_substeps: int = 8
     episode_s: float = 45.0
+    obs_noise_m: float = 0.0
+    obs_delay_steps: int = 0
+    camera_hz: float = 0.0
+
 
     def __post_init__(self) -> None:
         check_range(self, "link_mass_kg", 0.05, 5.0)
@@ -79,14 +90,60 @@ class LooperConfig:
         check_range(self, "episode_s", 0.05, 3600.0)
         if int(self.physics_substeps) != self.physics_substeps:
             raise ValueError(f"robot.physics_substeps = {self.physics_substeps!r} must be an integer")
+        check_range(self, "obs_noise_m", 0.0, 0.1)
+        check_range(self, "obs_delay_steps", 0, 1000)
+        if int(self.obs_delay_steps) != self.obs_delay_steps:
+            raise ValueError(f"robot.obs_delay_steps = {self.obs_delay_steps!r} must be an integer")
+        check_range(self, "camera_hz", 0.0, self.control_hz)
+        if self.camera_hz > 0 and abs(self.frame_every - self.control_hz / self.camera_hz) > 1e-9:
+            raise ValueError(f"robot.camera_hz = {self.camera_hz!r} must divide control_hz = "
+                             f"{self.control_hz!r} (0: a frame every control period)")
 
     @property
     def control_dt(self) -> float:
         return 1.0 / self.control_hz
 
     @property
-    def episode_steps(self) -> int:
-        return int(round(self.episode_s * self.control_hz))
+    def frame_every(self) -> int:
+        """Control periods per camera frame."""
+        return 1 if self.camera_hz == 0 else int(round(self.control_hz / self.camera_hz))
+
+
+@dataclass
+class LooperObs:
+    """What one control period ends with; rows/entries in paper order (centre, head, tail)."""
+
+    time_s: float
+    xyz: np.ndarray        # (3, 3) true positions [m]
+    velocity: np.ndarray   # (3, 3) true velocities [m/s]
+    camera_x: np.ndarray   # (3,) x as the camera reports it now [m]
+    camera_v: np.ndarray   # (3,) frame-to-frame velocity of camera_x [m/s]
+    truncated: bool        # the world's time limit is reached
+
+
+class Camera:
+    """Noisy, delayed, frame-rate-limited x positions (see the module docstring)."""
+
+    def __init__(self, cfg: LooperConfig, rng: np.random.Generator, x: np.ndarray) -> None:
+        self.cfg, self.rng, self.ticks = cfg, rng, 0
+        frame = self._frame(x)
+        self.frames = deque([(frame, np.zeros(3))] * (cfg.obs_delay_steps + 1),
+                            maxlen=cfg.obs_delay_steps + 1)
+
+    def _frame(self, x: np.ndarray) -> np.ndarray:
+        noise = self.rng.normal(0.0, self.cfg.obs_noise_m, 3) if self.cfg.obs_noise_m > 0 else 0.0
+        return x + noise
+
+    def see(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Advance one control period with true x; return the delivered (position, velocity)."""
+        self.ticks += 1
+        last, velocity = self.frames[-1]
+        if self.ticks % self.cfg.frame_every == 0:
+            frame = self._frame(x)
+            velocity = (frame - last) / (self.cfg.frame_every * self.cfg.control_dt)
+            last = frame
+        self.frames.append((last, velocity))
+        return self.frames[0]
 
 
 class LooperWorld:
@@ -154,8 +211,10 @@ class LooperWorld:
             elif "pad" in name:
                 c.changeDynamics(self.robot, j, lateralFriction=cfg.pad_friction)
 
-    def reset(self, seed: int) -> dict[str, np.ndarray | float]:
-        """Robot at rest on its wheels at the origin, pads up, body at a seeded extension."""
+    def reset(self, seed: int) -> LooperObs:
+        """Robot at rest on its wheels at the origin, pads up, body at a seeded extension.
+
+        The same seed also drives the camera's noise."""
         cfg, c = self.config, self.client
         rng = np.random.default_rng(seed)
         extension = cfg.body_stroke_m * (0.5 + cfg.initial_extension_jitter * (rng.random() - 0.5))
@@ -165,7 +224,10 @@ class LooperWorld:
             c.resetJointState(self.robot, j, extension if name in BODY_JOINTS else 0.0, 0.0)
         self.time_s = 0.0
         self._command(np.array([extension / cfg.body_stroke_m, 0.0, 0.0]))
-        return self.observe()
+        xyz, velocity = self._measure()
+        self.camera = Camera(cfg, rng, xyz[:, 0])
+        position, camera_v = self.camera.frames[0]
+        return self._obs(xyz, velocity, position, camera_v)
 
     def _command(self, commands: np.ndarray) -> None:
         """Position targets: body at commands[0] of its stroke, pads at commands[1:] of theirs."""
@@ -182,7 +244,7 @@ class LooperWorld:
                     targetPosition=float(target), force=force, maxVelocity=speed,
                 )
 
-    def step(self, actuator_commands: np.ndarray) -> dict[str, np.ndarray | float]:
+    def step(self, actuator_commands: np.ndarray) -> LooperObs:
         """Hold (tau_body, tau_front, tau_hind) in {0, 1} for one control period; observe."""
         commands = np.asarray(actuator_commands, dtype=float)
         if commands.shape != (3,):
@@ -191,10 +253,16 @@ class LooperWorld:
         for _ in range(self.config.physics_substeps):
             self.client.stepSimulation()
         self.time_s += self.config.control_dt
-        return self.observe()
+        xyz, velocity = self._measure()
+        return self._obs(xyz, velocity, *self.camera.see(xyz[:, 0]))
 
-    def observe(self) -> dict[str, np.ndarray | float]:
-        """Measured world positions and velocities, rows in paper order (centre, head, tail)."""
+    def _obs(self, xyz: np.ndarray, velocity: np.ndarray, camera_x: np.ndarray,
+             camera_v: np.ndarray) -> LooperObs:
+        truncated = self.time_s >= self.config.episode_s - 0.5 * self.config.control_dt
+        return LooperObs(self.time_s, xyz, velocity, camera_x.copy(), camera_v.copy(), truncated)
+
+    def _measure(self) -> tuple[np.ndarray, np.ndarray]:
+        """True world positions and velocities, rows in paper order (centre, head, tail)."""
         c = self.client
         centre_xyz, _ = c.getBasePositionAndOrientation(self.robot)
         centre_velocity, _ = c.getBaseVelocity(self.robot)
@@ -203,12 +271,7 @@ class LooperWorld:
             state = c.getLinkState(self.robot, self.link_index[name], computeLinkVelocity=1)
             xyz.append(state[0])
             velocity.append(state[6])
-        return {
-            "time_s": self.time_s,
-            "xyz": np.array(xyz, dtype=float),
-            "velocity": np.array(velocity, dtype=float),
-            "truncated": self.time_s >= self.config.episode_s - 0.5 * self.config.control_dt,
-        }
+        return np.array(xyz, dtype=float), np.array(velocity, dtype=float)
 
     def close(self) -> None:
         """Disconnect the client (safe to call twice)."""
