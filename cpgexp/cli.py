@@ -399,13 +399,14 @@ def train(overrides: Optional[list[str]] = OverridesArg, out: Optional[Path] = O
 
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
-    from cpgexp.learning import CsvLog, learners
+    from cpgexp.learning import CsvLog, learners, training_config
     from cpgexp.report import draw_learner
 
-    overrides = list(overrides or [])
-    cfg = load_config(overrides)
-    if quick:
-        cfg = load_config(list(getattr(cfg.learner, "quick_overrides", [])) + overrides)
+    try:
+        cfg = training_config(list(overrides or []), quick)
+    except ConfigError as exc:
+        fail(str(exc))
+    check_robot_files(cfg)
     modules = learners()
     if cfg.learner.name not in modules:
         fail(f"learner={cfg.learner.name!r} cannot train; valid: {', '.join(modules)}")

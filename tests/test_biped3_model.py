@@ -17,9 +17,9 @@ def _run(cfg: Biped3Config, x0: np.ndarray, u: np.ndarray, periods: int) -> np.n
     try:
         robot.reset(state=x0)
         for _ in range(periods):
-            x, impact = robot.step(u)
-            assert not impact
-        return x
+            obs = robot.step(u)
+            assert not obs.impact
+        return obs.state
     finally:
         robot.close()
 
@@ -80,22 +80,35 @@ def test_swing_phase_pybullet_matches_analytic(u):
     assert np.abs(xa - xb).max() < 0.01
 
 
-def test_pybullet_heel_strike_matches_impact_map():
-    """PyBullet's pivot swap delivers the rigid impact (eq. 3-4) within a few percent."""
+def _first_step(cfg: Biped3Config, x0: np.ndarray):
+    robot = make_biped3(cfg)
+    robot.reset(state=x0)
+    obs = None
+    x = x0
+    while obs is None or not obs.impact:
+        q2 = -200 * (x[1] + 0.2) - 20 * x[4]
+        q3 = -500 * (x[2] - 0.1) - 60 * x[5]
+        obs = robot.step(np.array([-q3 - q2, q2]))
+        x = obs.state
+        assert not obs.fallen
+    robot.close()
+    return obs
+
+
+@pytest.mark.parametrize("strike", [None, 0.17])
+def test_pybullet_heel_strike_matches_impact_map(strike):
+    """PyBullet's pivot swap delivers the rigid impact (eq. 3-4) within a few percent, for
+    the foot-height trigger and for the paper's stance-angle trigger."""
     x0 = np.array([-0.18, 0.18, 0.1, 1.1, 0.8, 0.3])
-    out = {}
-    for model in ("analytic", "pybullet"):
-        robot = make_biped3(Biped3Config(model=model))
-        robot.reset(state=x0)
-        impact, x = False, x0
-        while not impact:
-            q2 = -200 * (x[1] + 0.2) - 20 * x[4]
-            q3 = -500 * (x[2] - 0.1) - 60 * x[5]
-            x, impact = robot.step(np.array([-q3 - q2, q2]))
-        out[model] = x
-        robot.close()
-    assert out["analytic"][0] < -0.1
-    assert np.abs(out["analytic"] - out["pybullet"]).max() < 0.03
+    out = {m: _first_step(Biped3Config(model=m, strike_stance_rad=strike), x0)
+           for m in ("analytic", "pybullet")}
+    assert out["analytic"].state[0] < -0.1
+    assert np.abs(out["analytic"].state - out["pybullet"].state).max() < 0.03
+    if strike is None:
+        assert out["analytic"].strike_height_m == pytest.approx(0.0, abs=1e-9)
+    else:  # the old stance leg, now the swing leg, left the ground at the set angle
+        assert out["analytic"].state[1] == pytest.approx(strike, abs=1e-6)
+        assert out["pybullet"].state[1] == pytest.approx(strike, abs=0.01)
 
 
 def test_config_validation_names_field_and_range():
@@ -114,6 +127,18 @@ def test_missing_urdf_names_path():
 
 def test_seeded_reset_is_reproducible():
     robot = make_biped3(Biped3Config())
-    a, b, c = robot.reset(3), robot.reset(3), robot.reset(4)
+    a, b, c = (robot.reset(s).state for s in (3, 3, 4))
     assert np.array_equal(a, b) and not np.array_equal(a, c)
     assert a[1] == -a[0] and math.isfinite(a.sum())
+
+
+def test_torques_are_reported_after_clipping():
+    robot = make_biped3(Biped3Config(torque_limit_nm=50.0))
+    robot.reset(0)
+    obs = robot.step(np.array([221.0, -80.0]))
+    np.testing.assert_array_equal(obs.torques, [50.0, -50.0])
+
+
+def test_strike_angle_must_exceed_min_step():
+    with pytest.raises(ValueError, match=r"strike_stance_rad.*valid"):
+        Biped3Config(strike_stance_rad=0.01)

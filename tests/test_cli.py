@@ -79,3 +79,31 @@ def test_a_saved_config_reruns_to_the_same_row(tmp_path):
     assert strip(read_rows(first)[0]) == strip(read_rows(again)[0])
     bad = runner.invoke(app, ["run", "--config", str(first / "config.yaml"), "seed=1"])
     assert bad.exit_code == 2 and "drop the overrides" in bad.output
+
+
+def test_train_refuses_a_robot_or_learner_it_cannot_train(tmp_path):
+    for args, words in ((["learner=none"], "cannot train; valid: cpg_actor_critic, nnrl"),
+                        (["robot=quadruped", "learner=nnrl"], "trains robot=biped3")):
+        out = tmp_path / "x"
+        result = runner.invoke(app, ["train", "--out", str(out), *args])
+        assert result.exit_code == 2, result.output
+        assert words in result.output and len(result.output.strip().splitlines()) == 1
+        assert not out.exists()
+
+
+def test_train_quick_writes_csvs_and_report_redraws_them(tmp_path):
+    out = tmp_path / "biped"
+    result = runner.invoke(app, ["train", "--quick", "--out", str(out), "robot=biped3",
+                                 "learner=nnrl", "learner.episodes=3"])
+    assert result.exit_code == 0, result.output
+    for name in ("config.yaml", "summary.json", "learning_curve.csv", "evaluation.csv",
+                 "trajectory.csv", "poincare.csv", "params.npz"):
+        assert (out / name).is_file(), name
+    figure = out / "figures" / "learning_curve.png"
+    figure.unlink()
+    result = runner.invoke(app, ["report", str(out)])
+    assert result.exit_code == 0, result.output
+    assert figure.is_file()
+    result = runner.invoke(app, ["report", str(tmp_path)])  # a folder of runs: seed curves
+    assert result.exit_code == 0, result.output
+    assert (tmp_path / "figures" / f"{tmp_path.name}_curves.png").is_file()

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -19,9 +20,11 @@ from cpgexp.learning.cpg_actor_critic import (
     log_policy,
     lstd_natural_gradient,
     policy_mean,
+    oscillator_period_s,
     train,
+    trailing_mean,
 )
-from cpgexp.robots.looper import LooperConfig
+from cpgexp.learning import CsvLog, training_config
 
 
 def test_policy_mean_is_eq_5() -> None:
@@ -91,12 +94,21 @@ def test_basis_functions_are_bumps_on_the_phase_differences() -> None:
     assert np.argmax(phi[32:48]) == 15  # i = 4: −0.1 is nearest the centre 2π (j = 16)
 
 
-def test_moving_average_and_plateau_episode() -> None:
+def test_moving_averages_and_plateau_episode_from_the_raw_curve() -> None:
     np.testing.assert_allclose(centred_moving_average(np.array([0, 0, 3, 0, 0.0]), 3), [0, 1, 1, 1, 0])
+    np.testing.assert_allclose(trailing_mean(np.array([5, 0, 0, 0, 0, 0, 10.0])), [5, 2.5, 5 / 3, 1.25, 1, 0, 2])
     ramp = np.concatenate([np.arange(11) / 10, np.ones(40)])
-    assert episode_reaching_fraction_of_plateau(ramp) == 10  # 0.9 reached at index 9
+    # trailing 5-mean: index 11 (0.7 .. 1) gives 0.88, index 12 (0.8, 0.9, 1, 1, 1) 0.94
+    assert episode_reaching_fraction_of_plateau(ramp) == 13
     assert episode_reaching_fraction_of_plateau(-ramp) is None
-    assert episode_reaching_fraction_of_plateau(ramp[5:]) == 5  # counted from its own start
+    step = np.concatenate([np.zeros(6), np.ones(40)])  # a jump at episode 7
+    assert episode_reaching_fraction_of_plateau(step) == 11  # 5 of 5 needed for >= 0.9
+
+
+def test_period_follows_the_configured_oscillator_constants() -> None:
+    assert oscillator_period_s(CpgActorCriticConfig(), 0.05) == pytest.approx(2.475, abs=1e-3)
+    slower = oscillator_period_s(CpgActorCriticConfig(time_constant_per_s=2.0), 0.05)
+    assert slower == pytest.approx(2 * 2.475, rel=1e-2)
 
 
 def test_config_rejects_out_of_range_values() -> None:
@@ -108,32 +120,44 @@ def test_config_rejects_out_of_range_values() -> None:
         CpgActorCriticConfig(initial_theta=(0.0, 1.0))
 
 
-def test_quick_training_writes_every_file_and_repeats_exactly(tmp_path) -> None:
-    rows = []
-    summary = train(LooperConfig(), CpgActorCriticConfig(), 7, tmp_path / "a", quick=True,
-                    on_episode=lambda i, row: rows.append((i, row)))
-    out = tmp_path / "a"
-    for name in ("learning_curve.csv", "params.json", "evaluation.csv", "evaluation_x1.csv",
-                 "figures/learning_curve.png", "figures/x1_before_after.png"):
-        assert (out / name).is_file(), name
-    curve = pd.read_csv(out / "learning_curve.csv")
-    assert list(curve.columns) == ["episode", "mean_reward", "distance_m"] + [f"theta_{i}" for i in range(1, 7)]
-    assert [i for i, _ in rows] == list(range(len(curve)))
-    np.testing.assert_allclose(curve.iloc[0, 3:], CpgActorCriticConfig().initial_theta)
-    evaluation = pd.read_csv(out / "evaluation.csv")
-    assert sorted(evaluation["phase"].unique()) == ["after", "before"]
-    assert (evaluation.groupby("phase").size() >= 5).all()
-    params = json.loads((out / "params.json").read_text())
-    assert len(params["theta_learned"]) == 6 and params["learner"]["name"] == "cpg_actor_critic"
-    assert summary["quick"] is True
+def _quick(out: Path, *overrides: str) -> dict:
+    cfg = training_config(["robot=looper", "learner=cpg_actor_critic", *overrides], quick=True)
+    with CsvLog(out) as log:
+        return train(cfg, out, log)
 
-    train(LooperConfig(), CpgActorCriticConfig(), 7, tmp_path / "b", quick=True)
+
+def test_quick_training_moves_the_robot_further(tmp_path) -> None:
+    """`cpgexp train --quick robot=looper learner=cpg_actor_critic` (seed 0): the evaluation
+    distance after learning exceeds the one before. With the θ update replaced by a no-op
+    the two policies are the same and this fails."""
+    summary = _quick(tmp_path / "a")
+    out = tmp_path / "a"
+    evaluation = pd.read_csv(out / "evaluation.csv")
+    distance = evaluation.groupby("phase")["distance_m"].mean()
+    assert distance["after"] > distance["before"], distance
+    assert summary["evaluation_distance_after_m"] > summary["evaluation_distance_before_m"]
+    curve = pd.read_csv(out / "learning_curve.csv")
+    assert list(curve.columns) == ["episode", "mean_reward", "distance_m"] + \
+        [f"theta_{i}" for i in range(1, 7)] + ["theta_dw"]
+    np.testing.assert_allclose(curve.iloc[0, 3:9], CpgActorCriticConfig().initial_theta)
+    params = json.loads((out / "params.json").read_text())
+    assert "theta_paper_learned" not in params
+    assert params["paper_reference_not_measured"]["theta_after_100_episodes"][1] == -0.0064
+
+
+def test_training_repeats_exactly_and_depends_on_the_seed(tmp_path) -> None:
+    overrides = ("learner.episodes=2", "learner.episode_s=5", "learner.evaluation_seeds=1")
+    _quick(tmp_path / "b", *overrides)
+    _quick(tmp_path / "c", *overrides)
     for name in ("learning_curve.csv", "evaluation.csv"):
-        assert (out / name).read_text() == (tmp_path / "b" / name).read_text()
-    train(LooperConfig(), CpgActorCriticConfig(), 8, tmp_path / "c", quick=True)
-    assert (out / "learning_curve.csv").read_text() != (tmp_path / "c" / "learning_curve.csv").read_text()
+        assert (tmp_path / "b" / name).read_text() == (tmp_path / "c" / name).read_text()
+    _quick(tmp_path / "d", *overrides, "seed=8")
+    assert (tmp_path / "b" / "learning_curve.csv").read_text() != \
+        (tmp_path / "d" / "learning_curve.csv").read_text()
 
 
 def test_learner_episode_may_not_exceed_the_world_time_limit(tmp_path) -> None:
-    with pytest.raises(ValueError, match="robot.episode_s"):
-        train(LooperConfig(episode_s=10.0), CpgActorCriticConfig(episode_s=20.0), 0, tmp_path)
+    cfg = training_config(["robot=looper", "learner=cpg_actor_critic", "robot.episode_s=10",
+                           "learner.episode_s=20"])
+    with pytest.raises(ValueError, match="robot.episode_s"), CsvLog(tmp_path) as log:
+        train(cfg, tmp_path, log)

@@ -79,6 +79,17 @@ def _text(value: Any) -> Any:
     return value
 
 
+def training_config(overrides: list[str], quick: bool = False) -> Any:
+    """The composed config of a training; with quick, the learner's quick_overrides go first
+    (so the user's overrides still win). The CLI and the learning tests both use this."""
+    from cpgexp.config import compose
+
+    cfg = compose(list(overrides))
+    if quick:
+        cfg = compose(list(getattr(cfg.learner, "quick_overrides", [])) + list(overrides))
+    return cfg
+
+
 def learners() -> dict[str, Any]:
     """learner name -> its module (imported here, not found by string)."""
     from cpgexp.learning import cpg_actor_critic, nnrl
