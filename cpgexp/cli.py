@@ -325,7 +325,10 @@ def report(folder: Path = typer.Argument(..., help="a results folder of sweep/co
         console.print(f"figures: {', '.join(str(p) for p in figures)}")
         return
     if sorted(folder.glob("*/learning_curve.csv")):
-        figures = draw_learner_seeds(folder)
+        try:
+            figures = draw_learner_seeds(folder)
+        except ValueError as exc:
+            fail(str(exc))
         console.print(f"figures: {', '.join(str(p) for p in figures)}")
         return
     if not (folder / "trials.csv").is_file():

@@ -290,15 +290,40 @@ def _draw_biped(folder: Path, curve: pd.DataFrame, figures: Path) -> list[Path]:
     return [figures / n for n in ("learning_curve.png", "torso_portrait.png", "stick_figures.png")]
 
 
+def learner_seed_table(folder: Path) -> pd.DataFrame:
+    """One row per `cpgexp train` subfolder: its summary.json's scalar numbers, plus the
+    largest |θ| learned (looper)."""
+    import json
+
+    rows = []
+    for run in sorted(p.parent for p in Path(folder).glob("*/summary.json")):
+        summary = json.loads((run / "summary.json").read_text())
+        row = {"run": run.name, **{k: v for k, v in summary.items()
+                                   if isinstance(v, (int, float, str, bool)) or v is None}}
+        if "theta_learned" in summary:
+            row["max_abs_theta"] = max(abs(t) for t in summary["theta_learned"])
+            row["theta_learned"] = " ".join(f"{t:.3g}" for t in summary["theta_learned"])
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
 def draw_learner_seeds(folder: Path, out: Path | None = None) -> list[Path]:
     """Learning curves over the learner seeds of a folder of `cpgexp train` runs (one
-    subfolder each): every seed's raw curve, their median, and the weight-change norms."""
+    subfolder each): every seed's raw curve, their median, and the weight-change norms.
+    Also writes seeds_summary.csv (learner_seed_table) next to them."""
     folder = Path(folder)
+    table = learner_seed_table(folder)
+    if len(table):
+        table.to_csv(folder / "seeds_summary.csv", index=False)
     out = Path(out) if out is not None else folder / "figures"
     out.mkdir(parents=True, exist_ok=True)
     runs = sorted(p.parent for p in folder.glob("*/learning_curve.csv"))
     curves = {run.name: pd.read_csv(run / "learning_curve.csv") for run in runs}
-    kind = _learner_kind(next(iter(curves.values())))
+    kinds = {name: _learner_kind(c) for name, c in curves.items()}
+    if len(set(kinds.values())) > 1:
+        raise ValueError(f"{folder} mixes runs of different learners ({kinds}); "
+                         "valid: a folder of runs of one learner")
+    kind = next(iter(kinds.values()))
     panels = ([("steps_walked", "steps walked"), ("rms_torso_rad", "rms torso angle θ3 [rad]"),
                ("actor_dw", "‖Δw‖ actor"), ("critic_dw", "‖Δw‖ critic")] if kind == "nnrl" else
               [("mean_reward", "average reward (m/s)"), ("distance_m", "distance per episode (m)"),
