@@ -105,7 +105,7 @@ def test_pybullet_heel_strike_matches_impact_map(strike):
     assert out["analytic"].state[0] < -0.1
     assert np.abs(out["analytic"].state - out["pybullet"].state).max() < 0.03
     if strike is None:
-        assert out["analytic"].strike_height_m == pytest.approx(0.0, abs=1e-9)
+        assert out["analytic"].strike_height_m == pytest.approx(0.0, abs=1e-5)  # interpolated
     else:  # the old stance leg, now the swing leg, left the ground at the set angle
         assert out["analytic"].state[1] == pytest.approx(strike, abs=1e-6)
         assert out["pybullet"].state[1] == pytest.approx(strike, abs=0.01)
