@@ -12,6 +12,10 @@ for s in 0 1 2 3 4; do t $R/looper_ideal/seed$s $L seed=$s; done
 for s in 0 1 2 3 4; do t $R/looper_camera/seed$s $L $CAMERA seed=$s; done
 for s in 0 1 2 3 4; do t $R/biped_gains/seed$s robot=biped3 learner=nnrl learner.learn_gains=true seed=$s; done
 for s in 0 1 2 3 4; do t $R/biped_survival/seed$s robot=biped3 learner=nnrl learner.objective=survival seed=$s; done
+# the same two objectives with the earlier heel-strike trigger (swing foot down to ground level)
+mkdir -p $R/biped_torso_height $R/biped_survival_height
+for s in 0 1 2 3 4; do t $R/biped_survival_height/seed$s robot=biped3 learner=nnrl learner.objective=survival robot.strike_stance_rad=null seed=$s; done
+for s in 0 1 2 3 4; do t $R/biped_torso_height/seed$s robot=biped3 learner=nnrl robot.strike_stance_rad=null seed=$s; done
 # σ and η of the looper (the sweep command runs quadruped trials only, so a loop of trainings)
 for sig in 0.1 0.01; do for eta in 1 0.1 0.01; do
   t $R/looper_sweep/sigma${sig}_eta${eta} $L learner.episodes=20 learner.evaluation_seeds=2 \
