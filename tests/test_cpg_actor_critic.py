@@ -157,7 +157,10 @@ def test_training_repeats_exactly_and_depends_on_the_seed(tmp_path) -> None:
 
 
 def test_learner_episode_may_not_exceed_the_world_time_limit(tmp_path) -> None:
-    cfg = training_config(["robot=looper", "learner=cpg_actor_critic", "robot.episode_s=10",
-                           "learner.episode_s=20"])
+    overrides = ["robot=looper", "learner=cpg_actor_critic", "robot.episode_s=10"]
+    with pytest.raises(ValueError, match=r"learner.episode_s=20.0 exceeds robot.episode_s"):
+        training_config(overrides + ["learner.episode_s=20"])
+    cfg = training_config(overrides + ["learner.episode_s=10"])
+    cfg.learner.episode_s = 20.0  # a caller of train() that skipped training_config
     with pytest.raises(ValueError, match="robot.episode_s"), CsvLog(tmp_path) as log:
         train(cfg, tmp_path, log)
