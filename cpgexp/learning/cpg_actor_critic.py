@@ -46,6 +46,7 @@ import json
 import math
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -53,6 +54,9 @@ from cpgexp.config import check_range
 from cpgexp.cpg.two_neuron import TwoNeuronOscillators, actuator_commands, measure_period, phases
 from cpgexp.learning import EVALUATION_STREAM, CsvLog, episode_streams
 from cpgexp.robots.looper import LooperObs, LooperWorld
+
+if TYPE_CHECKING:
+    from cpgexp.config import ExperimentConfig
 
 ROBOT = "looper"
 PAPER_INITIAL_THETA = (0.0006, 0.0001, 0.0012, -0.0005, -0.0004, 0.0011)
@@ -324,7 +328,7 @@ def episode_reaching_fraction_of_plateau(raw: np.ndarray, fraction: float = 0.9)
 # --- training ------------------------------------------------------------------------------
 
 
-def train(cfg, out_dir: Path, log: CsvLog) -> dict:
+def train(cfg: ExperimentConfig, out_dir: Path, log: CsvLog) -> dict:
     """Learn θ for learner.episodes episodes, evaluate π_θ before and after; log every table.
 
     Tables: learning_curve (per episode: mean reward as the camera saw it, true distance,

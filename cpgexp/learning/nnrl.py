@@ -53,12 +53,16 @@ import dataclasses
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from cpgexp.config import check_range
 from cpgexp.learning import EVALUATION_STREAM, CsvLog, episode_streams
 from cpgexp.robots.biped3 import MODELS, Biped3Robot, make_biped3
+
+if TYPE_CHECKING:
+    from cpgexp.config import ExperimentConfig
 
 ROBOT = "biped3"
 OBJECTIVES = ("torso", "survival")
@@ -280,7 +284,7 @@ TICK_COLUMNS = ("t_s", "step", "stance_foot_x", "theta1", "theta2", "theta3", "d
                 "dtheta2", "dtheta3", "u1", "u2")
 
 
-def train(cfg, out_dir: Path, log: CsvLog) -> dict:
+def train(cfg: ExperimentConfig, out_dir: Path, log: CsvLog) -> dict:
     """Train on cfg.robot.model, evaluate before/after on learner.eval_models; log every table.
 
     Tables: learning_curve (one row per episode: returns, steps, torso statistics, the mean
