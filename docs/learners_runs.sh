@@ -12,6 +12,9 @@ for s in 0 1 2 3 4; do t $R/looper_ideal/seed$s $L seed=$s; done
 for s in 0 1 2 3 4; do t $R/looper_camera/seed$s $L $CAMERA seed=$s; done
 for s in 0 1 2 3 4; do t $R/biped_gains/seed$s robot=biped3 learner=nnrl learner.learn_gains=true seed=$s; done
 for s in 0 1 2 3 4; do t $R/biped_survival/seed$s robot=biped3 learner=nnrl learner.objective=survival seed=$s; done
+# five more learner seeds of the default, run afterwards to see whether 3 of 5 is typical
+mkdir -p $R/biped_torso_seeds5to9
+for s in 5 6 7 8 9; do t $R/biped_torso_seeds5to9/seed$s robot=biped3 learner=nnrl seed=$s; done
 # the same two objectives with the earlier heel-strike trigger (swing foot down to ground level)
 mkdir -p $R/biped_torso_height $R/biped_survival_height
 for s in 0 1 2 3 4; do t $R/biped_survival_height/seed$s robot=biped3 learner=nnrl learner.objective=survival robot.strike_stance_rad=null seed=$s; done
