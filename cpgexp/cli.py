@@ -22,6 +22,7 @@ from cpgexp.studies.grid import QUICK
 from cpgexp.studies.study import (Study, check_robot_files, check_trial_robot, check_workers,
                                   open_study, resume_study, run_single, summarise)
 from cpgexp.studies.study import report as report_study
+from cpgexp.studies.train import open_training, report_training, run_training
 
 app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
                   help="Reproducible CPG + sensory-feedback locomotion experiments in PyBullet.")
@@ -233,11 +234,16 @@ def compare_pm_pr(overrides: Optional[list[str]] = OverridesArg, trials: Optiona
 
 
 @app.command()
-def report(folder: Path = typer.Argument(..., help="a results folder of sweep/compare-pm-pr")) -> None:
+def report(folder: Path = typer.Argument(..., help="a results folder of sweep/compare-pm-pr/train, "
+                                         "or a folder of train runs (one per learner seed)")) -> None:
     """Redraw summary.csv and every figure of a results folder from its CSVs alone."""
     with refusals():
-        summary, figures, swept = report_study(folder)
-    print_summary(summary, figures, swept, folder)
+        figures = report_training(folder)
+        if figures is None:
+            summary, figures, swept = report_study(folder)
+            print_summary(summary, figures, swept, folder)
+            return
+    console.print(f"figures: {', '.join(str(p) for p in figures)}")
 
 
 @app.command()
@@ -301,47 +307,29 @@ def bench(overrides: Optional[list[str]] = OverridesArg, out: Optional[Path] = O
     console.print(f"results: {path}")
 
 
-LEARNERS = {  # learner -> (module, the robot it learns on)
-    "cpg_actor_critic": ("cpgexp.looper.cpg_actor_critic", "looper"),
-    "nnrl": ("cpgexp.biped3.nnrl", "biped3"),
-}
-
-
 @app.command()
 def train(overrides: Optional[list[str]] = OverridesArg, out: Optional[Path] = OutOpt,
-          quick: bool = typer.Option(False, "--quick", help="a few short episodes (smoke runs)")
+          quick: bool = typer.Option(False, "--quick",
+                                     help="the learner's quick_overrides: a short run that still learns")
           ) -> None:
     """Learning: `robot=looper learner=cpg_actor_critic` or `robot=biped3 learner=nnrl`."""
-    import importlib
-
-    cfg = load_config(overrides)
-    if cfg.learner.name not in LEARNERS:
-        fail(f"learner={cfg.learner.name!r} cannot train; valid: {', '.join(LEARNERS)}")
-    module_name, robot = LEARNERS[cfg.learner.name]
-    if cfg.robot.name != robot:
-        fail(f"learner={cfg.learner.name} trains robot={robot}, not robot={cfg.robot.name}")
-    try:
-        folder = new_run_dir("train", out, cfg.key())
-    except ResultsError as exc:
-        fail(str(exc))
-    (folder / "config.yaml").write_text(cfg.to_yaml())
-    module = importlib.import_module(module_name)
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
+    with refusals():
+        cfg, module, folder = open_training(list(overrides or []), quick, out)
     progress = Progress(TextColumn(f"[bold]{cfg.learner.name}"), BarColumn(), MofNCompleteColumn(),
                         TextColumn("{task.fields[last]}"), TimeRemainingColumn(), console=console)
-    total = getattr(cfg.learner, "quick_iterations" if quick else "iterations", None) or \
-        getattr(cfg.learner, "quick_episodes" if quick else "episodes", None)
     with progress:
-        task = progress.add_task("train", total=total, last="")
+        task = progress.add_task("train", total=cfg.learner.episodes, last="")
 
-        def on_step(index: int, row: dict) -> None:
-            shown = ", ".join(f"{k}={v:.3g}" for k, v in row.items()
-                              if isinstance(v, float) and k in ("mean_reward", "return",
-                                                                "distance_m", "steps_walked"))
-            progress.update(task, completed=index + 1, last=shown)
+        def on_row(table: str, row: dict) -> None:
+            if table == "learning_curve":
+                shown = ", ".join(f"{k}={row[k]:.3g}" for k in ("mean_reward", "return",
+                                                               "distance_m", "steps_walked")
+                                  if k in row)
+                progress.update(task, completed=row["episode"], last=shown)
 
-        summary = module.train(cfg.robot, cfg.learner, cfg.seed, folder, quick, on_step)
+        summary, figures = run_training(cfg, module, folder, on_row)
     table = Table(title=f"train {cfg.learner.name} on {cfg.robot.name}", header_style="bold")
     table.add_column("result")
     table.add_column("value", justify="right")
@@ -349,7 +337,7 @@ def train(overrides: Optional[list[str]] = OverridesArg, out: Optional[Path] = O
         if isinstance(value, (int, float, str, bool)):
             table.add_row(key, _fmt(value))
     console.print(table)
-    console.print(f"results: {folder}")
+    console.print(f"results: {folder}  (figures: {', '.join(p.name for p in figures)})")
 
 
 def main() -> None:

@@ -16,6 +16,8 @@ from typing import Any, Optional
 LEGS = ("RF", "RH", "LF", "LH")  # the quadruped's legs, in the order of every per-leg array
 BIPED_MODELS = ("analytic", "pybullet")
 PAPER_INITIAL_THETA = (0.0006, 0.0001, 0.0012, -0.0005, -0.0004, 0.0011)
+NNRL_OBJECTIVES = ("torso", "survival")
+NNRL_GAINS = ("p_swing", "k_swing", "p_torso", "k_torso")  # the eq. 6 gains, in the actor's order
 
 
 class ConfigError(ValueError):
@@ -273,6 +275,9 @@ class LooperConfig:
     control_hz: float = 20.0             # CPG, actor and actuator commands
     physics_substeps: int = 8            # 160 Hz physics
     episode_s: float = 45.0              # the world's time limit; learner.episode_s may not exceed it
+    obs_noise_m: float = 0.0             # camera: std of each measured position (0: exact)
+    obs_delay_steps: int = 0             # camera: control periods between a frame and its delivery
+    camera_hz: float = 0.0               # camera frame rate; 0: a frame every control period
 
     def __post_init__(self) -> None:
         check_range(self, "link_mass_kg", 0.05, 5.0)
@@ -292,10 +297,23 @@ class LooperConfig:
         check_range(self, "episode_s", 0.05, 3600.0)
         if int(self.physics_substeps) != self.physics_substeps:
             raise ValueError(f"robot.physics_substeps = {self.physics_substeps!r} must be an integer")
+        check_range(self, "obs_noise_m", 0.0, 0.1)
+        check_range(self, "obs_delay_steps", 0, 1000)
+        if int(self.obs_delay_steps) != self.obs_delay_steps:
+            raise ValueError(f"robot.obs_delay_steps = {self.obs_delay_steps!r} must be an integer")
+        check_range(self, "camera_hz", 0.0, self.control_hz)
+        if self.camera_hz > 0 and abs(self.frame_every - self.control_hz / self.camera_hz) > 1e-9:
+            raise ValueError(f"robot.camera_hz = {self.camera_hz!r} must divide control_hz = "
+                             f"{self.control_hz!r} (0: a frame every control period)")
 
     @property
     def control_dt(self) -> float:
         return 1.0 / self.control_hz
+
+    @property
+    def frame_every(self) -> int:
+        """Control periods per camera frame."""
+        return 1 if self.camera_hz == 0 else int(round(self.control_hz / self.camera_hz))
 
 
 @dataclass
@@ -326,6 +344,7 @@ class Biped3Config:
     init_jitter_rad_s: float = 0.15      # uniform ± on each rate, per seed
     max_steps: int = 30                  # walking steps per episode
     max_step_s: float = 2.0              # a step lasting longer counts as a fall (stalled)
+    strike_stance_rad: Optional[float] = 0.2  # heel strike when θ1 reaches this; None: foot height
     min_step_rad: float = 0.05           # heel strike needs θ1 > this and θ2 < −this
     fall_torso_rad: float = 1.0          # |θ3| beyond this is a fall
     fall_leg_rad: float = 1.2            # |θ1| beyond this is a fall (hip near the ground)
@@ -359,6 +378,8 @@ class Biped3Config:
         if not isinstance(self.max_steps, int):
             raise ValueError(f"Biped3Config.max_steps={self.max_steps!r} must be an integer")
         check_range(self, "min_step_rad", 0.0, 1.0)
+        if self.strike_stance_rad is not None:
+            check_range(self, "strike_stance_rad", self.min_step_rad, 1.0, low_open=True)
 
 
 # --------------------------------------------------------------------------- learner
@@ -384,10 +405,12 @@ class CpgActorCriticConfig:
     initial_theta: tuple[float, ...] = PAPER_INITIAL_THETA  # the paper's
     initial_state_std: float = 0.1       # CPG neurons start at N(0, std^2), seeded per episode
     evaluation_seeds: int = 10           # before and after, the same seeded starts
-    moving_average_episodes: int = 30
-    quick_episodes: int = 4              # --quick caps episodes, episode_s and evaluation_seeds at these
-    quick_episode_s: float = 4.0
-    quick_evaluation_seeds: int = 5
+    moving_average_episodes: int = 30    # the Fig. 3 line (figures only; the plateau uses the raw curve)
+    self_excitation: float = 1.1         # W^S of eq. 1 (the paper's); the period for omega_4 is measured from these
+    mutual_inhibition: float = 0.7       # W^I
+    time_constant_per_s: float = 4.0     # c
+    quick_overrides: list[str] = field(default_factory=lambda: [  # --quick: before the user's overrides
+        "learner.episodes=6", "learner.episode_s=20", "learner.evaluation_seeds=2"])
 
     def __post_init__(self) -> None:
         self.initial_theta = tuple(float(t) for t in self.initial_theta)
@@ -402,9 +425,9 @@ class CpgActorCriticConfig:
         check_range(self, "initial_state_std", 0.0, 1.0)
         check_range(self, "evaluation_seeds", 1, 1000)
         check_range(self, "moving_average_episodes", 1, 1000)
-        check_range(self, "quick_episodes", 1, 100_000)
-        check_range(self, "quick_episode_s", 0.5, 3600.0)
-        check_range(self, "quick_evaluation_seeds", 1, 1000)
+        check_range(self, "self_excitation", 0.0, 10.0)
+        check_range(self, "mutual_inhibition", 0.0, 10.0)
+        check_range(self, "time_constant_per_s", 0.0, 100.0, low_open=True)
         if self.basis_functions < 4 or (self.basis_functions - 1) % 3 != 0:
             raise ValueError(
                 f"learner.basis_functions = {self.basis_functions!r} is invalid; valid: 3k + 1 "
@@ -418,36 +441,39 @@ class CpgActorCriticConfig:
 
 @dataclass
 class NnrlConfig:
-    """Actor-critic hyper-parameters, controller gains (eq. 6), reward and evaluation."""
+    """Actor-critic hyper-parameters, controller gains (eq. 6), objective and evaluation."""
 
     name: str = "nnrl"
-    iterations: int = 150                # training episodes
-    quick_iterations: int = 6
-    quick_max_steps: int = 8             # walking steps per episode with --quick
+    episodes: int = 150                  # training episodes (the paper's "iterations")
     hidden: int = 16                     # hidden units of each perceptron
     actor_lr: float = 0.1
     critic_lr: float = 0.01
     gamma: float = 0.9                   # discount per walking step
     exploration_std: float = 0.15        # σ of the actor's noise at the start (unit outputs)
-    exploration_std_final: float = 0.02  # σ at the last iteration (linear decay)
+    exploration_std_final: float = 0.02  # σ at the last episode (linear decay)
     init_weight_scale: float = 0.1       # actor output-layer init scale: μ starts near 0
     max_target_rad: float = 0.5          # |θ_d| bound
-    p_swing: float = 200.0               # N m / rad
+    p_swing: float = 200.0               # N m / rad (nominal with learn_gains)
     k_swing: float = 20.0                # N m s / rad
     p_torso: float = 500.0
     k_torso: float = 60.0
-    torso_scale_rad: float = 0.8         # reward: 1 − (rms torso / this)²
+    objective: str = "torso"             # torso | survival
+    torso_scale_rad: float = 0.8         # survival only: 1 − (rms torso / this)²
     fall_penalty: float = 2.0
-    eval_seeds: int = 5
-    eval_seed_offset: int = 1000         # evaluation seeds never seen in training
+    learn_gains: bool = False            # the actor also sets the four gains each step
+    learn_targets: bool = True           # with learn_gains: θ_d learned too, else fixed_targets_rad
+    fixed_targets_rad: list[float] = field(default_factory=lambda: [-0.3, 0.1])
+    max_gain_factor: float = 3.0         # learned gains stay below this times nominal
+    evaluation_seeds: int = 5
     eval_models: list[str] = field(default_factory=lambda: ["analytic", "pybullet"])
-    walk_steps: int = 20                 # "walks": at least this many steps
+    walk_steps: int = 30                 # "walks": this many steps (capped by robot.max_steps), no fall
+    quick_overrides: list[str] = field(default_factory=lambda: [  # --quick: before the user's overrides
+        "learner.episodes=40", "learner.evaluation_seeds=3", "learner.eval_models=[analytic]",
+        "robot.max_steps=10"])
 
     def __post_init__(self) -> None:
-        for name, low, high in (("iterations", 1, 1e6), ("quick_iterations", 1, 1e4),
-                                ("quick_max_steps", 1, 1e4), ("hidden", 1, 4096),
-                                ("eval_seeds", 1, 1000), ("eval_seed_offset", 0, 1e9),
-                                ("walk_steps", 1, 1e6)):
+        for name, low, high in (("episodes", 1, 1e6), ("hidden", 1, 4096),
+                                ("evaluation_seeds", 1, 1000), ("walk_steps", 1, 1e6)):
             check_range(self, name, low, high)
             if not isinstance(getattr(self, name), int):
                 raise ValueError(f"NnrlConfig.{name}={getattr(self, name)!r} must be an integer")
@@ -456,13 +482,26 @@ class NnrlConfig:
             check_range(self, name, 0.0, 10.0, low_open=True)
         check_range(self, "gamma", 0.0, 1.0)
         check_range(self, "exploration_std_final", 0.0, self.exploration_std)
-        for name in ("p_swing", "k_swing", "p_torso", "k_torso"):
+        for name in NNRL_GAINS:
             check_range(self, name, 0.0, 1e5)
         check_range(self, "fall_penalty", 0.0, 1e3)
+        check_range(self, "max_gain_factor", 0.0, 100.0, low_open=True)
+        if self.objective not in NNRL_OBJECTIVES:
+            raise ValueError(f"NnrlConfig.objective={self.objective!r} is not valid; "
+                             f"valid: {', '.join(NNRL_OBJECTIVES)}")
+        if len(self.fixed_targets_rad) != 2 or any(abs(t) > self.max_target_rad
+                                                   for t in self.fixed_targets_rad):
+            raise ValueError(f"NnrlConfig.fixed_targets_rad={list(self.fixed_targets_rad)!r} is not "
+                             f"valid; valid: [swing, torso] within ±max_target_rad")
         bad = [m for m in self.eval_models if m not in BIPED_MODELS]
         if bad or not self.eval_models:
-            raise ValueError(f"NnrlConfig.eval_models={self.eval_models!r} is not valid; "
+            raise ValueError(f"NnrlConfig.eval_models={list(self.eval_models)!r} is not valid; "
                              f"valid: a non-empty list of {', '.join(BIPED_MODELS)}")
+
+    @property
+    def outputs(self) -> int:
+        """Actor outputs: θ_d (2), the gains (4), or both."""
+        return 2 if not self.learn_gains else 4 + 2 * self.learn_targets
 
 
 SCHEMAS: dict[str, dict[str, type]] = {

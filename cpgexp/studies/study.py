@@ -197,7 +197,8 @@ def summarise(folder: Path, swept: list[str] | None = None) -> tuple[pd.DataFram
 def report(folder: Path) -> tuple[pd.DataFrame, list[Path], list[str]]:
     """Redraw a finished (or interrupted) study's summary and figures; locked while drawn."""
     if not (folder / "trials.csv").is_file():
-        raise ResultsError(f"{folder}: no trials.csv there (not a cpgexp results folder)")
+        raise ResultsError(f"{folder}: no trials.csv or learning_curve.csv there "
+                           "(not a cpgexp results folder)")
     swept = read_study_file(folder)["swept"] if (folder / STUDY_FILE).is_file() else []
     with FolderLock(folder):
         summary, figures = summarise(folder, swept)
