@@ -1,7 +1,8 @@
 """Neural-network actor-critic (NNRL) walking control of the 3-link biped (paper biped-3link-nnrl.md).
 
-Read top to bottom: config → controller (eq. 6) → the two perceptrons → one episode →
-train() → summary. Figures: cpgexp.report draws them from the CSVs this module logs.
+Read top to bottom: controller (eq. 6) → the two perceptrons → one episode → train() →
+summary; the config is cpgexp.schema.NnrlConfig. Figures: cpgexp.report draws them from the
+CSVs this module logs.
 
 Controller (eq. 6). u = −P(θ − θ_d) − K(θ̇ − θ̇_d) with P = diag(0, p_swing, p_torso) and
 K = diag(0, k_swing, k_torso): the unactuated stance angle θ1 gets no gain, as in the paper's
@@ -56,8 +57,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from cpgexp.learning import EVALUATION_STREAM, CsvLog, episode_streams
 from cpgexp.biped3.world import Biped3Robot, make_biped3
+from cpgexp.learning import EVALUATION_STREAM, CsvLog, episode_streams
 from cpgexp.schema import NNRL_GAINS as GAINS
 from cpgexp.schema import NnrlConfig
 
