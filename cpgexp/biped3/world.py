@@ -149,7 +149,7 @@ class PyBulletBiped3(Biped3Robot):
 
     _JOINTS = ("slide_x", "slide_z", "torso_pitch", "hip_a", "hip_b")
 
-    def __init__(self, cfg: Biped3Config) -> None:
+    def __init__(self, cfg: Biped3Config, render: bool = False) -> None:
         from cpgexp.engines.pybullet import PyBulletSession, pybullet
 
         super().__init__(cfg)
@@ -157,7 +157,7 @@ class PyBulletBiped3(Biped3Robot):
         if not path.is_file():
             raise FileNotFoundError(f"biped3 URDF not found: {path}")
         self._pb = pybullet
-        self.session = PyBulletSession()
+        self.session = PyBulletSession(render=render)
         self.client = self.session.client
         c = self.client
         c.setGravity(0.0, 0.0, -cfg.gravity_m_s2)
@@ -268,6 +268,12 @@ class PyBulletBiped3(Biped3Robot):
             h_prev = h
         self.state = x
         return False
+
+    def render(self, width: int, height: int) -> np.ndarray:
+        """A side view (height, width, 3) of the sagittal plane that follows the hip."""
+        _, hip = self._read()
+        return self.session.render(np.array([hip[0], 0.0, 0.5 * hip[1]]), width, height,
+                                   distance=3.5, yaw_deg=0.0, pitch_deg=-5.0)
 
     def close(self) -> None:
         self.session.close()

@@ -34,27 +34,57 @@ with silenced_stdio():  # pybullet prints its build time on import
 
 class PyBulletSession:
     """One PyBullet physics client of its own per world (DIRECT, or GUI to watch), so worlds
-    in one process never share state; close() disconnects it and is safe to call twice."""
+    in one process never share state; close() disconnects it and is safe to call twice.
 
-    def __init__(self, gui: bool = False) -> None:
+    render=True prepares camera images (render()): the EGL plugin is loaded where it loads,
+    before any body exists (it only draws bodies created after it), else the TinyRenderer."""
+
+    def __init__(self, gui: bool = False, render: bool = False) -> None:
         with silenced_stdio():
             self.client: BulletClient | None = BulletClient(
                 connection_mode=pybullet.GUI if gui else pybullet.DIRECT)
+        self.renderer = pybullet.ER_TINY_RENDERER
+        if render and not gui:
+            self.renderer = self._egl_renderer()
+
+    def _egl_renderer(self) -> int:
+        """ER_BULLET_HARDWARE_OPENGL through the EGL plugin, or the TinyRenderer without it."""
+        import importlib.util
+
+        spec = importlib.util.find_spec("eglRenderer")
+        if spec is None or spec.origin is None:
+            return pybullet.ER_TINY_RENDERER
+        with silenced_stdio():
+            plugin = self.client.loadPlugin(spec.origin, "_eglRendererPlugin")
+        return pybullet.ER_BULLET_HARDWARE_OPENGL if plugin >= 0 else pybullet.ER_TINY_RENDERER
+
+    def render(self, target: np.ndarray, width: int, height: int, distance: float,
+               yaw_deg: float, pitch_deg: float) -> np.ndarray:
+        """An RGB image (height, width, 3) uint8 from a camera aimed at `target` (m)."""
+        c = self.client
+        view = c.computeViewMatrixFromYawPitchRoll([float(v) for v in target], distance,
+                                                   yaw_deg, pitch_deg, 0.0, 2)
+        projection = c.computeProjectionMatrixFOV(45.0, width / height, 0.01, 50.0)
+        with silenced_stdio():  # the EGL plugin reports its driver on the first image
+            image = c.getCameraImage(width, height, view, projection, renderer=self.renderer,
+                                     flags=pybullet.ER_NO_SEGMENTATION_MASK)[2]
+        return np.asarray(image, dtype=np.uint8).reshape(height, width, 4)[:, :, :3]
 
     def close(self) -> None:
         if self.client is not None:
-            self.client.disconnect()
+            with silenced_stdio():  # and the EGL plugin its teardown
+                self.client.disconnect()
             self.client = None
 
 
 class QuadrupedWorld:
     def __init__(self, robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig,
-                 gui: bool = False) -> None:
+                 gui: bool = False, render: bool = False) -> None:
         urdf = resolve_path(robot.urdf)
         if not urdf.is_file():
             raise FileNotFoundError(f"robot.urdf: no such file: {urdf}")
         self.robot_cfg, self.scenario, self.sim = robot, scenario, sim
-        self.session = PyBulletSession(gui)
+        self.session = PyBulletSession(gui, render)
         c = self.client = self.session.client
         self._force_magnitude = robot.grf_sensing == "magnitude"
         c.setAdditionalSearchPath(pybullet_data.getDataPath())
@@ -182,6 +212,7 @@ class QuadrupedWorld:
         position, orientation = self._base_pose(self.body)
         return Observation(
             grf=grf,
+            joint_position=np.array([s[0] for s in states]),
             joint_torque=np.array([s[3] for s in states]),
             joint_velocity=np.array([s[1] for s in states]),
             base_position=np.array(position),
@@ -207,6 +238,12 @@ class QuadrupedWorld:
         for joint, (q, qd) in zip(self.joint_list, saved):
             c.resetJointState(self.body, joint, q, qd)
         return position[2] - lowest
+
+    def render(self, width: int, height: int) -> np.ndarray:
+        """A camera image that follows the body: behind and to the right, looking down."""
+        position, _ = self._base_pose(self.body)
+        return self.session.render(np.array([position[0], position[1], 0.05]), width, height,
+                                   distance=0.9, yaw_deg=40.0, pitch_deg=-25.0)
 
     def close(self) -> None:
         self.session.close()

@@ -40,6 +40,8 @@ class LooperWorld:
             raise FileNotFoundError(f"looper URDF not found: {urdf_path}")
         self.config = config
         self.urdf_path = Path(urdf_path)
+        # no EGL plugin (render=False): the resetSimulation of every reset crashes PyBullet
+        # with it loaded; render() draws with the TinyRenderer
         self.session = PyBulletSession()
         self.client = self.session.client
         self._build()
@@ -152,6 +154,12 @@ class LooperWorld:
             "velocity": np.array(velocity, dtype=float),
             "truncated": self.time_s >= self.config.episode_s - 0.5 * self.config.control_dt,
         }
+
+    def render(self, width: int, height: int) -> np.ndarray:
+        """A camera image (height, width, 3) that follows the centre link, from the side."""
+        centre, _ = self.client.getBasePositionAndOrientation(self.robot)
+        return self.session.render(np.array([centre[0], centre[1], 0.03]), width, height,
+                                   distance=0.6, yaw_deg=20.0, pitch_deg=-30.0)
 
     def close(self) -> None:
         """Disconnect the client (safe to call twice)."""

@@ -19,6 +19,8 @@ class Observation:
     joint_velocity: np.ndarray  # (12,) rad/s
     base_position: np.ndarray  # (3,) m
     base_rpy: np.ndarray  # (3,) rad
+    # (12,) rad, leg-major like the torques; None from an engine that does not report it
+    joint_position: np.ndarray | None = None
 
 
 class QuadrupedEngine(Protocol):
@@ -37,5 +39,7 @@ class QuadrupedEngine(Protocol):
     def step(self, hip2_knee: np.ndarray, locked_pose: np.ndarray | None = None) -> Observation: ...
 
     def foot_depth(self, hip2_knee: np.ndarray) -> float: ...
+
+    def render(self, width: int, height: int) -> np.ndarray: ...
 
     def close(self) -> None: ...

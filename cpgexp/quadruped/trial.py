@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass
+from typing import Callable
 
 import numpy as np
 
@@ -19,6 +20,7 @@ from cpgexp.feedback.phase_modulation import PhaseModulation
 from cpgexp.feedback.phase_reset import PhaseReset
 from cpgexp.cpg import period_from_zero_crossings
 from cpgexp.metrics import cost_of_transport, gait_metrics, load_phases, mechanical_power
+from cpgexp.quadruped.model import Observation
 from cpgexp.quadruped.sensors import GrfSensor
 from cpgexp.quadruped.world import Quadruped
 from cpgexp.schema import LEGS
@@ -57,42 +59,80 @@ def feedback_param(cfg: ExperimentConfig) -> float:
             "pr": getattr(cfg.feedback, "threshold", None)}.get(cfg.feedback.name, float("nan"))
 
 
-def simulate(cfg: ExperimentConfig, gui: bool = False) -> tuple[Trace, dict]:
-    """Run one trial; returns its trace and the facts the metrics need."""
-    rng = np.random.default_rng(cfg.seed)
-    sim = cfg.sim
-    weights = so2_weights(cfg.cpg.mi, cfg.cpg.diagonal, cfg.cpg.base)
-    start = np.tile(limit_cycle_state(weights, cfg.cpg.bias)[:, None], (1, len(LEGS)))
-    start = start + rng.normal(0.0, sim.cpg_jitter, start.shape) if sim.cpg_jitter > 0 else start
-    cpg = SO2Oscillators(weights, cfg.cpg.bias, start)
-    world = Quadruped(cfg.robot, cfg.scenario, sim, gui=gui)
-    try:
-        motor_map = world.motor_map
-        body_weight_n = world.robot_mass * GRAVITY
-        feedback = make_feedback(cfg, body_weight_n)
-        sensor = GrfSensor(cfg.scenario, body_weight_n, rng, cfg.robot.grf_filter)
-        world.reset(cfg.seed, motor_map(cpg.outputs))
+def is_fallen(height: np.ndarray, rpy: np.ndarray, standing_height: float) -> bool:
+    """Fallen at any of these samples: the body below half its standing height, or tipped
+    more than 60° from upright (rpy (..., 3); the z-component of the body's up axis)."""
+    rpy = np.asarray(rpy)
+    upright = np.cos(rpy[..., 0]) * np.cos(rpy[..., 1])
+    return bool(np.min(height) < 0.5 * standing_height or np.min(upright) < np.cos(np.radians(60)))
 
+
+class QuadrupedTrial:
+    """One trial's world and controller, advanced one control update at a time: the CLI's
+    loop (simulate) and the Gymnasium environment (cpgexp.envs) run the same code, so an
+    environment fed zero actions reproduces the CLI's trial exactly."""
+
+    def __init__(self, cfg: ExperimentConfig, gui: bool = False, render: bool = False) -> None:
+        rng = np.random.default_rng(cfg.seed)
+        sim = cfg.sim
+        weights = so2_weights(cfg.cpg.mi, cfg.cpg.diagonal, cfg.cpg.base)
+        start = np.tile(limit_cycle_state(weights, cfg.cpg.bias)[:, None], (1, len(LEGS)))
+        start = start + rng.normal(0.0, sim.cpg_jitter, start.shape) if sim.cpg_jitter > 0 else start
+        self.cpg = SO2Oscillators(weights, cfg.cpg.bias, start)
+        self.world = world = Quadruped(cfg.robot, cfg.scenario, sim, gui=gui, render=render)
+        try:
+            self.motor_map = world.motor_map
+            self.body_weight_n = world.robot_mass * GRAVITY
+            self.feedback = make_feedback(cfg, self.body_weight_n)
+            self.sensor = GrfSensor(cfg.scenario, self.body_weight_n, rng, cfg.robot.grf_filter)
+            self.observation = world.reset(cfg.seed, self.motor_map(self.cpg.outputs))
+        except BaseException:
+            world.close()
+            raise
+
+    def step(self, modulation: np.ndarray | None = None) -> tuple[np.ndarray, Observation, np.ndarray]:
+        """One update: the CPG outputs that drove it (2, 4), what the world observed, and the
+        sensed GRF; `modulation` (2, 4) is added to the feedback term f(n) of eq. 1."""
+        cpg = self.cpg
+        outputs = cpg.outputs
+        self.observation = obs = self.world.step(self.motor_map(outputs))
+        sensed = self.sensor(obs.grf)
+        f = self.feedback(sensed, cpg)
+        cpg.step(f if modulation is None else f + modulation)
+        return outputs, obs, sensed
+
+    def close(self) -> None:
+        self.world.close()
+
+
+def simulate(cfg: ExperimentConfig, gui: bool = False,
+             on_update: Callable[[int, QuadrupedTrial], None] | None = None) -> tuple[Trace, dict]:
+    """Run one trial; returns its trace and the facts the metrics need. `on_update(n, trial)`
+    is called after every update (a video recorder renders from it)."""
+    sim = cfg.sim
+    trial = QuadrupedTrial(cfg, gui=gui, render=on_update is not None)
+    world = trial.world
+    try:
         hold = sim.hold_updates
         total = hold + int(round(sim.duration_s * sim.control_hz))
         trace = Trace(sim.control_hz, hold, np.empty((total, 2, 4)), np.empty((total, 4)),
                       np.empty((total, 4)), np.empty((total, 12)), np.empty((total, 12)),
                       np.empty((total, 3)), np.empty((total, 3)))
         for n in range(total):
-            obs = world.step(motor_map(cpg.outputs))
-            sensed = sensor(obs.grf)
-            trace.cpg_outputs[n] = cpg.outputs
+            outputs, obs, sensed = trial.step()
+            trace.cpg_outputs[n] = outputs
             trace.grf[n] = sensed
             trace.contact_force[n] = obs.grf
             trace.joint_torque[n] = obs.joint_torque
             trace.joint_velocity[n] = obs.joint_velocity
             trace.base_position[n] = obs.base_position
             trace.base_rpy[n] = obs.base_rpy
-            cpg.step(feedback(sensed, cpg))
+            if on_update is not None:
+                on_update(n, trial)
         facts = {"robot_mass": world.robot_mass, "total_mass": world.total_mass,
                  "standing_height": world.standing_height}
     finally:
-        world.close()
+        trial.close()
     return trace, facts
 
 
@@ -110,11 +150,7 @@ def evaluate(cfg: ExperimentConfig, trace: Trace, facts: dict) -> dict:
                         window=m.window, threshold=m.threshold,
                         distance_threshold=m.distance_threshold_rad, last_s=m.last_s,
                         tolerance=m.success_tolerance_rad)
-    rpy = trace.base_rpy[after]
-    upright = np.cos(rpy[:, 0]) * np.cos(rpy[:, 1])  # z-component of the body's up axis
-    # fallen: body below half its standing height, or tipped more than 60° from upright
-    fell = bool(np.min(position[:, 2]) < 0.5 * facts["standing_height"]
-                or np.min(upright) < np.cos(np.radians(60)))
+    fell = is_fallen(position[:, 2], trace.base_rpy[after], facts["standing_height"])
     forward_m = float(position[-1, 0] - position[0, 0])
     # COT over the formed locomotion: from convergence on, else from the analysis start
     start = gait.start + (gait.convergence_index or 0)
@@ -160,7 +196,9 @@ def evaluate(cfg: ExperimentConfig, trace: Trace, facts: dict) -> dict:
 
 
 def run_trial(cfg: ExperimentConfig, study: str = "run", gui: bool = False,
-              commit: str = "") -> tuple[dict, Trace | None]:
+              commit: str = "",
+              on_update: Callable[[int, QuadrupedTrial], None] | None = None
+              ) -> tuple[dict, Trace | None]:
     """One complete row of trials.csv; a trial that raises becomes an 'error' row."""
     began = time.perf_counter()
     row = {"study": study, "trial_key": cfg.key(), "seed": cfg.seed, "robot": cfg.robot.name,
@@ -168,7 +206,7 @@ def run_trial(cfg: ExperimentConfig, study: str = "run", gui: bool = False,
            "feedback_param": feedback_param(cfg), "scenario": cfg.scenario.name}
     trace = None
     try:
-        trace, facts = simulate(cfg, gui=gui)
+        trace, facts = simulate(cfg, gui=gui, on_update=on_update)
         row.update(evaluate(cfg, trace, facts))
     except Exception as exc:  # a crashing trial is a row, and the study goes on
         row.update({"status": "error", "error": f"{type(exc).__name__}: {exc}"})

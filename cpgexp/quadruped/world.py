@@ -20,12 +20,13 @@ CYCLE_AMPLITUDE = 0.9  # of the unit CPG circle: a little beyond the SO(2) limit
 
 
 def make_engine(robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig,
-                gui: bool = False) -> QuadrupedEngine:
-    """The engine world `sim.name` selects (imported here, so only the one in use is loaded)."""
+                gui: bool = False, render: bool = False) -> QuadrupedEngine:
+    """The engine world `sim.name` selects (imported here, so only the one in use is loaded);
+    render=True prepares it for camera images (render())."""
     if sim.name == "pybullet":
         from cpgexp.engines.pybullet import QuadrupedWorld
 
-        return QuadrupedWorld(robot, scenario, sim, gui=gui)
+        return QuadrupedWorld(robot, scenario, sim, gui=gui, render=render)
     raise ValueError(f"sim={sim.name!r} has no quadruped engine; valid: pybullet")
 
 
@@ -33,11 +34,11 @@ class Quadruped:
     """reset(seed, pose) -> Observation, step(hip2_knee) -> Observation, close()."""
 
     def __init__(self, robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig,
-                 gui: bool = False) -> None:
+                 gui: bool = False, render: bool = False) -> None:
         self.robot, self.sim = robot, sim
         self.motor_map = MotorMap(robot)
         self.locked_pose = self.motor_map(np.zeros((2, len(LEGS))))  # S3 holds the offsets
-        self.engine = make_engine(robot, scenario, sim, gui)
+        self.engine = make_engine(robot, scenario, sim, gui, render)
         self.standing_height = float("nan")
         self._updates: int | None = None
 
@@ -67,11 +68,14 @@ class Quadruped:
         jitter = rng.uniform(0.0, sim.release_jitter_m) if sim.release_jitter_m > 0 else 0.0
         height = reach + robot.release_height_m + jitter
         engine.hold_in_air(height)
-        engine.set_joint_positions(self.locked_pose if pose is None else pose)
+        start = self.locked_pose if pose is None else np.asarray(pose)
+        engine.set_joint_positions(start)
         self._updates = 0
+        joints = np.column_stack([np.full(len(LEGS), robot.hip1_rad), start.T]).ravel()
         return Observation(grf=np.zeros(len(LEGS)), joint_torque=np.zeros(3 * len(LEGS)),
                            joint_velocity=np.zeros(3 * len(LEGS)),
-                           base_position=np.array([0.0, 0.0, height]), base_rpy=np.zeros(3))
+                           base_position=np.array([0.0, 0.0, height]), base_rpy=np.zeros(3),
+                           joint_position=joints)
 
     def step(self, hip2_knee: np.ndarray) -> Observation:
         """One control update with these joint targets (S3's locked joints keep theirs)."""
@@ -81,6 +85,10 @@ class Quadruped:
             self.engine.release()
         self._updates += 1
         return self.engine.step(hip2_knee, self.locked_pose)
+
+    def render(self, width: int, height: int) -> np.ndarray:
+        """An RGB image (height, width, 3) of the robot from a camera following its body."""
+        return self.engine.render(width, height)
 
     def close(self) -> None:
         self.engine.close()

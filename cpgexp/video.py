@@ -1,0 +1,144 @@
+"""Headless video of a trial: PyBullet camera images (EGL where the plugin loads, else the
+TinyRenderer) from a camera that follows the body, with an optional strip over the bottom
+of each frame showing the live gait diagram and the phase differences of eq. 11.
+
+Encoding needs the optional extra `[video]` (imageio, imageio-ffmpeg): MP4 through
+ffmpeg's libx264, GIF through Pillow. A frame is taken at every control update that
+starts a new 1/fps interval, so a trial of N updates at control_hz gives
+ceil(N·fps/control_hz) frames.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any, Callable
+
+import numpy as np
+
+from cpgexp.metrics import phase_differences
+from cpgexp.schema import LEGS
+
+SUFFIXES = (".mp4", ".gif")
+STRIP_S = 3.0  # seconds of gait diagram in the strip
+STANCE_LOAD = 0.1  # a leg is in stance when its foot force exceeds this share of m·g
+
+
+class VideoError(ValueError):
+    """A video that cannot be written (bad file name, missing extra); one line for the user."""
+
+
+def parse_size(text: str) -> tuple[int, int]:
+    """'640x480' -> (640, 480); even sides from 64 to 3840 (what the encoders accept)."""
+    try:
+        width, height = (int(v) for v in text.lower().split("x"))
+    except ValueError:
+        raise VideoError(f"--video-size {text!r} is not WIDTHxHEIGHT, e.g. 640x480") from None
+    if not all(64 <= v <= 3840 and v % 2 == 0 for v in (width, height)):
+        raise VideoError(f"--video-size {text!r}: valid: even sides from 64 to 3840")
+    return width, height
+
+
+def check_video(path: Path, fps: float) -> None:
+    """Refuse a file the recorder cannot write, before any trial runs."""
+    if path.suffix.lower() not in SUFFIXES:
+        raise VideoError(f"--video {path}: unknown format {path.suffix or '(none)'!r}; "
+                         f"valid: {', '.join(SUFFIXES)}")
+    if not 1 <= fps <= 120:
+        raise VideoError(f"--video-fps {fps:g} is out of range; valid: [1, 120]")
+    if not path.parent.exists() and path.parent != Path(""):
+        raise VideoError(f"--video {path}: folder {path.parent} does not exist")
+    try:
+        import imageio  # noqa: F401
+        if path.suffix.lower() == ".mp4":
+            import imageio_ffmpeg  # noqa: F401
+    except ImportError as exc:
+        raise VideoError(f"--video needs the optional extra: pip install 'cpgexp[video]' "
+                         f"({exc.name} is missing)") from None
+
+
+def frame_count(updates: int, control_hz: float, fps: float) -> int:
+    """Frames a recording of `updates` control updates holds."""
+    return math.ceil(updates * fps / control_hz)
+
+
+def open_writer(path: Path, fps: float) -> Any:
+    """An imageio writer for MP4 (libx264, yuv420p) or GIF (looping)."""
+    import imageio
+
+    if path.suffix.lower() == ".gif":
+        return imageio.get_writer(path, mode="I", duration=1000.0 / fps, loop=0)
+    return imageio.get_writer(path, fps=fps, codec="libx264", quality=6, macro_block_size=2,
+                              ffmpeg_log_level="error")
+
+
+class GaitStrip:
+    """The last STRIP_S seconds of stance (foot force above STANCE_LOAD·m·g) per leg, and
+    the current phase differences, drawn over the bottom of a frame."""
+
+    def __init__(self, control_hz: float, body_weight_n: float) -> None:
+        self.stance = np.zeros((len(LEGS), max(2, int(round(STRIP_S * control_hz)))), dtype=bool)
+        self.threshold_n = STANCE_LOAD * body_weight_n
+        self.control_hz = control_hz
+
+    def update(self, foot_force: np.ndarray) -> None:
+        self.stance = np.roll(self.stance, -1, axis=1)
+        self.stance[:, -1] = np.asarray(foot_force) > self.threshold_n
+
+    def draw(self, frame: np.ndarray, outputs: np.ndarray, time_s: float) -> np.ndarray:
+        from PIL import Image, ImageDraw
+
+        height, width = frame.shape[:2]
+        strip_h = max(40, height // 6)
+        row_h = (strip_h - 18) / len(LEGS)
+        left, right = 30, width - 8
+        image = Image.fromarray(frame)
+        draw = ImageDraw.Draw(image, "RGBA")
+        top = height - strip_h
+        draw.rectangle([0, top, width, height], fill=(255, 255, 255, 200))
+        columns = np.linspace(left, right, self.stance.shape[1] + 1)
+        for k, leg in enumerate(LEGS):
+            y0 = top + 16 + k * row_h
+            draw.text((4, y0), leg, fill=(0, 0, 0, 255))
+            on = np.flatnonzero(np.diff(np.r_[0, self.stance[k].astype(int), 0]))
+            for start, stop in zip(on[::2], on[1::2]):  # one bar per stance
+                draw.rectangle([columns[start], y0 + 1, columns[stop], y0 + row_h - 2],
+                               fill=(40, 40, 40, 255))
+        phi = phase_differences(np.asarray(outputs)[None])[0]
+        text = (f"t {time_s:5.2f} s   stance, last {STRIP_S:g} s   "
+                + "  ".join(f"phi1{k + 2} {v:4.2f}" for k, v in enumerate(phi)) + " rad")
+        draw.text((4, top + 2), text, fill=(0, 0, 0, 255))
+        return np.asarray(image)
+
+
+class TrialRecorder:
+    """Called after every control update of a quadruped trial (simulate's on_update): takes
+    a frame from the world's camera when a new 1/fps interval starts and appends it."""
+
+    def __init__(self, path: Path, control_hz: float, fps: float = 30.0,
+                 size: tuple[int, int] = (640, 480), overlay: bool = True,
+                 on_frame: Callable[[], None] | None = None) -> None:
+        self.path, self.control_hz, self.fps = Path(path), control_hz, fps
+        self.width, self.height = size
+        self.overlay = overlay
+        self.on_frame = on_frame or (lambda: None)
+        self.frames = 0
+        self._strip: GaitStrip | None = None
+        self._writer = open_writer(self.path, fps)
+
+    def __call__(self, n: int, trial: Any) -> None:
+        if self.overlay:
+            if self._strip is None:
+                self._strip = GaitStrip(self.control_hz, trial.body_weight_n)
+            self._strip.update(trial.observation.grf)
+        if math.floor(n * self.fps / self.control_hz) < self.frames:
+            return
+        frame = trial.world.render(self.width, self.height)
+        if self._strip is not None:
+            frame = self._strip.draw(frame, trial.cpg.outputs, (n + 1) / self.control_hz)
+        self._writer.append_data(frame)
+        self.frames += 1
+        self.on_frame()
+
+    def close(self) -> None:
+        self._writer.close()
