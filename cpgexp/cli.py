@@ -14,6 +14,7 @@ from typing import Iterator, Optional
 
 import typer
 from rich.console import Console
+from rich.markup import escape
 from rich.table import Table
 
 from cpgexp.config import ConfigError, ExperimentConfig, compose
@@ -36,7 +37,7 @@ OverridesArg = typer.Argument(None, help="Hydra overrides, e.g. feedback=pr seed
 
 def fail(message: str) -> None:
     """One clear line on stderr and exit code 2: the contract for every bad input."""
-    errors.print(f"[bold red]error:[/] {message}", highlight=False, soft_wrap=True)
+    errors.print(f"[bold red]error:[/] {escape(message)}", highlight=False, soft_wrap=True)
     raise typer.Exit(2)
 
 
@@ -108,21 +109,71 @@ def run(
     quick: bool = typer.Option(False, "--quick", help="a 5 s trial after a short hold (smoke runs)"),
     config: Optional[Path] = typer.Option(None, "--config",
                                           help="re-run a saved config.yaml exactly (no overrides)"),
+    video: Optional[Path] = typer.Option(None, "--video",
+                                         help="also record the trial: out.mp4 or out.gif "
+                                              "(needs the extra cpgexp[video])"),
+    video_size: str = typer.Option("640x480", "--video-size", help="frame WIDTHxHEIGHT"),
+    video_fps: float = typer.Option(30.0, "--video-fps", help="frames per simulated second"),
+    overlay: bool = typer.Option(True, "--overlay/--no-overlay",
+                                 help="the gait-diagram strip over the video's bottom"),
 ) -> None:
     """Run one trial, print its metrics and write trials.csv + config.yaml."""
     overrides = list(overrides or [])
     if quick:
         overrides = QUICK + overrides
+    size = check_video_options(video, video_size, video_fps)
     cfg = load_saved_config(config, overrides) if config is not None else load_config(overrides)
     with refusals():
         check_trial_robot(cfg.to_dict(), "run")
-        with console.status(f"trial {cfg.key()}: {cfg.feedback.name}, {cfg.scenario.name}, "
-                            f"seed {cfg.seed}, {cfg.sim.duration_s:g} s"):
-            row, folder = run_single(cfg, out, trace=trace, gui=gui)
+        if video is None:
+            with console.status(f"trial {cfg.key()}: {cfg.feedback.name}, {cfg.scenario.name}, "
+                                f"seed {cfg.seed}, {cfg.sim.duration_s:g} s"):
+                row, folder = run_single(cfg, out, trace=trace, gui=gui)
+        else:
+            row, folder = record_trial(cfg, out, trace, gui, video, size, video_fps, overlay)
     console.print(metrics_table(row, f"{cfg.feedback.name} · {cfg.scenario.name} · seed {cfg.seed}"))
     console.print(f"results: {folder}")
+    if video is not None:
+        console.print(f"video: {video}")
     if row["status"] == "error":
         raise typer.Exit(1)
+
+
+def check_video_options(video: Path | None, size: str, fps: float) -> tuple[int, int]:
+    """The frame size, once the file name, the fps and the [video] extra are checked."""
+    from cpgexp.video import VideoError, check_video, parse_size
+
+    try:
+        frame = parse_size(size)
+        if video is not None:
+            check_video(video, fps)
+    except VideoError as exc:
+        fail(str(exc))
+    return frame
+
+
+def record_trial(cfg: ExperimentConfig, out: Path | None, trace: bool, gui: bool, video: Path,
+                 size: tuple[int, int], fps: float, overlay: bool) -> tuple[dict, Path]:
+    """run_single with a recorder on every update, under a progress bar of frames."""
+    from rich.progress import (BarColumn, MofNCompleteColumn, Progress, TextColumn,
+                               TimeElapsedColumn, TimeRemainingColumn)
+
+    from cpgexp.video import TrialRecorder, frame_count
+
+    sim = cfg.sim
+    total = frame_count(sim.hold_updates + int(round(sim.duration_s * sim.control_hz)),
+                        sim.control_hz, fps)
+    progress = Progress(TextColumn(f"[bold]{video.name}"), BarColumn(), MofNCompleteColumn(),
+                        TimeElapsedColumn(), TextColumn("ETA"), TimeRemainingColumn(),
+                        console=console)
+    with progress:
+        task = progress.add_task("frames", total=total)
+        recorder = TrialRecorder(video, sim.control_hz, fps, size, overlay,
+                                 on_frame=lambda: progress.advance(task))
+        try:
+            return run_single(cfg, out, trace=trace, gui=gui, on_update=recorder)
+        finally:
+            recorder.close()
 
 
 @app.command("show-config")

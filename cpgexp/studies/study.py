@@ -10,7 +10,7 @@ import hashlib
 import os
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Iterator
+from typing import Callable, Iterator
 
 import pandas as pd
 from omegaconf import OmegaConf
@@ -53,8 +53,9 @@ def run_spec(spec: dict) -> dict:
 
 
 def run_single(cfg: ExperimentConfig, out: Path | None, trace: bool = False,
-               gui: bool = False) -> tuple[dict, Path]:
-    """One trial in its own folder: config.yaml, trials.csv (+ trace.npz)."""
+               gui: bool = False, on_update: Callable | None = None) -> tuple[dict, Path]:
+    """One trial in its own folder: config.yaml, trials.csv (+ trace.npz); `on_update` sees
+    every control update (quadruped.trial.simulate)."""
     from cpgexp.quadruped.trial import run_trial
 
     check_trial_robot(cfg.to_dict(), "run")
@@ -63,7 +64,7 @@ def run_single(cfg: ExperimentConfig, out: Path | None, trace: bool = False,
     with FolderLock(folder):
         check_new_folder(folder)  # another process may have written it meanwhile
         (folder / "config.yaml").write_text(cfg.to_yaml())
-        row, series = run_trial(cfg, commit=git_commit())
+        row, series = run_trial(cfg, gui=gui, commit=git_commit(), on_update=on_update)
         with TrialTable(folder / "trials.csv", columns_for()) as table:
             table.add(row)
         if trace and series is not None:
