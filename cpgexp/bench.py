@@ -4,7 +4,10 @@ raw: physics steps per second of the default quadruped standing with its motors 
 pose and nothing else (the engine's limit). trial: a full default trial, as simulated
 seconds per wall second and as physics steps per second over raw. scale: trials per minute
 with 1 and with 2 local workers. memory: the largest worker's peak RSS, and the RSS growth
-of one worker over many consecutive trials.
+of one worker over many consecutive trials. env: a 200-step random-action rollout of the
+Gymnasium environment QuadrupedCPG-v0 (reset, with its hold, included) against the CLI's
+trial loop over the same hold and updates. video: a --quick trial recorded at 640x480,
+30 fps, against the same trial unrecorded (needs the [video] extra, else nan).
 """
 
 from __future__ import annotations
@@ -43,6 +46,68 @@ def raw_steps_per_s(cfg: ExperimentConfig, steps: int = 2400) -> float:
         return steps / (time.perf_counter() - began)
     finally:
         world.close()
+
+
+def env_and_trial_s(overrides: list[str], steps: int = 200,
+                    repeats: int = 3) -> tuple[float, float, float]:
+    """Best wall times of reset + `steps` steps of QuadrupedCPG-v0 with random actions and
+    with zero actions, and of simulate() over the same hold and `steps` updates; each builds
+    its world. Zero actions make the very physics of the trial loop, so that ratio is the
+    environment's own overhead; random actions thrash the feet and cost the engine more."""
+    import gymnasium as gym
+    import numpy as np
+
+    import cpgexp.envs  # noqa: F401  (registers the ids)
+    from cpgexp.quadruped.trial import simulate
+
+    cfg = compose(overrides + [f"sim.duration_s={steps / compose(overrides).sim.control_hz}"])
+    env = gym.make("cpgexp/QuadrupedCPG-v0", overrides=overrides)
+    env.action_space.seed(0)
+    zero = np.zeros(env.action_space.shape, dtype=np.float32)
+    times: dict[str, list[float]] = {"random": [], "zero": [], "trial": []}
+
+    def rollout(random: bool) -> None:
+        env.reset(seed=0)
+        for _ in range(steps):
+            env.step(env.action_space.sample() if random else zero)
+
+    try:
+        for _ in range(repeats):  # interleaved, so a busy core slows all alike
+            for name, run in (("random", lambda: rollout(True)), ("zero", lambda: rollout(False)),
+                              ("trial", lambda: simulate(cfg))):
+                began = time.perf_counter()
+                run()
+                times[name].append(time.perf_counter() - began)
+    finally:
+        env.close()
+    return min(times["random"]), min(times["zero"]), min(times["trial"])
+
+
+def video_and_trial_s(overrides: list[str]) -> tuple[float, float]:
+    """Wall time of a --quick trial recorded at 640x480, 30 fps, and of the same unrecorded."""
+    import tempfile
+
+    from cpgexp.quadruped.trial import simulate
+    from cpgexp.studies.grid import QUICK
+    from cpgexp.video import TrialRecorder, VideoError, check_video
+
+    cfg = compose(QUICK + overrides)
+    with tempfile.TemporaryDirectory() as folder:
+        path = Path(folder) / "bench.mp4"
+        try:
+            check_video(path, 30.0)
+        except VideoError:
+            return float("nan"), float("nan")
+        began = time.perf_counter()
+        simulate(cfg)
+        plain = time.perf_counter() - began
+        began = time.perf_counter()
+        recorder = TrialRecorder(path, cfg.sim.control_hz)
+        try:
+            simulate(cfg, on_update=recorder)
+        finally:
+            recorder.close()
+        return time.perf_counter() - began, plain
 
 
 def _specs(cfg: ExperimentConfig, count: int) -> list[dict]:
@@ -101,6 +166,18 @@ def run_bench(overrides: list[str], trials: int = 6, memory_trials: int = 200,
     physics_steps = simulated_s * sim.control_hz * sim.physics_substeps
     figures["trial_over_raw"] = physics_steps / wall / figures["raw_steps_per_s"]
     figures["trial_status_ok"] = float(row["status"] in ("ok", "fell"))
+
+    stage("Gymnasium rollout against the trial loop")
+    random_s, zero_s, loop_s = env_and_trial_s(overrides)
+    figures["env_random_200_s"] = random_s
+    figures["env_zero_action_200_s"] = zero_s
+    figures["trial_loop_200_s"] = loop_s
+    figures["env_random_speed_over_trial_loop"] = loop_s / random_s
+    figures["env_zero_action_speed_over_trial_loop"] = loop_s / zero_s
+    stage("video recording against the same trial")
+    video_s, plain_s = video_and_trial_s(overrides)
+    figures["video_trial_s"] = video_s
+    figures["video_over_trial"] = video_s / plain_s
 
     stage(f"{trials} trials on 1 worker")
     figures["trials_per_min_1_worker"] = _trials_per_min(_specs(cfg, trials), 1)
