@@ -167,18 +167,6 @@ def run_bench(overrides: list[str], trials: int = 6, memory_trials: int = 200,
     figures["trial_over_raw"] = physics_steps / wall / figures["raw_steps_per_s"]
     figures["trial_status_ok"] = float(row["status"] in ("ok", "fell"))
 
-    stage("Gymnasium rollout against the trial loop")
-    random_s, zero_s, loop_s = env_and_trial_s(overrides)
-    figures["env_random_200_s"] = random_s
-    figures["env_zero_action_200_s"] = zero_s
-    figures["trial_loop_200_s"] = loop_s
-    figures["env_random_speed_over_trial_loop"] = loop_s / random_s
-    figures["env_zero_action_speed_over_trial_loop"] = loop_s / zero_s
-    stage("video recording against the same trial")
-    video_s, plain_s = video_and_trial_s(overrides)
-    figures["video_trial_s"] = video_s
-    figures["video_over_trial"] = video_s / plain_s
-
     stage(f"{trials} trials on 1 worker")
     figures["trials_per_min_1_worker"] = _trials_per_min(_specs(cfg, trials), 1)
     stage(f"{2 * trials} trials on 2 workers")
@@ -195,6 +183,20 @@ def run_bench(overrides: list[str], trials: int = 6, memory_trials: int = 200,
     figures["peak_rss_mb"] = max(peak_short, peak_full)
     figures["rss_growth_mb"] = last - warm
     figures["memory_trials"] = memory_trials
+
+    # last: these load the EGL plugin into this process, and the memory stage forks its
+    # workers from it (their peak RSS would count the plugin)
+    stage("Gymnasium rollout against the trial loop")
+    random_s, zero_s, loop_s = env_and_trial_s(overrides)
+    figures["env_random_200_s"] = random_s
+    figures["env_zero_action_200_s"] = zero_s
+    figures["trial_loop_200_s"] = loop_s
+    figures["env_random_speed_over_trial_loop"] = loop_s / random_s
+    figures["env_zero_action_speed_over_trial_loop"] = loop_s / zero_s
+    stage("video recording against the same trial")
+    video_s, plain_s = video_and_trial_s(overrides)
+    figures["video_trial_s"] = video_s
+    figures["video_over_trial"] = video_s / plain_s
     return figures
 
 

@@ -114,6 +114,9 @@ def run(
                                               "(needs the extra cpgexp[video])"),
     video_size: str = typer.Option("640x480", "--video-size", help="frame WIDTHxHEIGHT"),
     video_fps: float = typer.Option(30.0, "--video-fps", help="frames per simulated second"),
+    video_from: float = typer.Option(0.0, "--video-from",
+                                     help="start recording this many simulated s into the trial "
+                                          "(the hold included)"),
     overlay: bool = typer.Option(True, "--overlay/--no-overlay",
                                  help="the gait-diagram strip over the video's bottom"),
 ) -> None:
@@ -130,7 +133,8 @@ def run(
                                 f"seed {cfg.seed}, {cfg.sim.duration_s:g} s"):
                 row, folder = run_single(cfg, out, trace=trace, gui=gui)
         else:
-            row, folder = record_trial(cfg, out, trace, gui, video, size, video_fps, overlay)
+            row, folder = record_trial(cfg, out, trace, gui, video, size, video_fps, overlay,
+                                       video_from)
     console.print(metrics_table(row, f"{cfg.feedback.name} · {cfg.scenario.name} · seed {cfg.seed}"))
     console.print(f"results: {folder}")
     if video is not None:
@@ -153,7 +157,8 @@ def check_video_options(video: Path | None, size: str, fps: float) -> tuple[int,
 
 
 def record_trial(cfg: ExperimentConfig, out: Path | None, trace: bool, gui: bool, video: Path,
-                 size: tuple[int, int], fps: float, overlay: bool) -> tuple[dict, Path]:
+                 size: tuple[int, int], fps: float, overlay: bool,
+                 start_s: float) -> tuple[dict, Path]:
     """run_single with a recorder on every update, under a progress bar of frames."""
     from rich.progress import (BarColumn, MofNCompleteColumn, Progress, TextColumn,
                                TimeElapsedColumn, TimeRemainingColumn)
@@ -161,15 +166,19 @@ def record_trial(cfg: ExperimentConfig, out: Path | None, trace: bool, gui: bool
     from cpgexp.video import TrialRecorder, frame_count
 
     sim = cfg.sim
-    total = frame_count(sim.hold_updates + int(round(sim.duration_s * sim.control_hz)),
-                        sim.control_hz, fps)
+    updates = sim.hold_updates + int(round(sim.duration_s * sim.control_hz))
+    start = int(round(start_s * sim.control_hz))
+    if not 0 <= start < updates:
+        fail(f"--video-from {start_s:g}: valid: [0, {updates / sim.control_hz:g}) s, "
+             "the trial's length with its hold")
+    total = frame_count(updates - start, sim.control_hz, fps)
     progress = Progress(TextColumn(f"[bold]{video.name}"), BarColumn(), MofNCompleteColumn(),
                         TimeElapsedColumn(), TextColumn("ETA"), TimeRemainingColumn(),
                         console=console)
     with progress:
         task = progress.add_task("frames", total=total)
         recorder = TrialRecorder(video, sim.control_hz, fps, size, overlay,
-                                 on_frame=lambda: progress.advance(task))
+                                 on_frame=lambda: progress.advance(task), start_update=start)
         try:
             return run_single(cfg, out, trace=trace, gui=gui, on_update=recorder)
         finally:

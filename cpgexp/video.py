@@ -4,8 +4,8 @@ of each frame showing the live gait diagram and the phase differences of eq. 11.
 
 Encoding needs the optional extra `[video]` (imageio, imageio-ffmpeg): MP4 through
 ffmpeg's libx264, GIF through Pillow. A frame is taken at every control update that
-starts a new 1/fps interval, so a trial of N updates at control_hz gives
-ceil(N·fps/control_hz) frames.
+starts a new 1/fps interval, so N recorded updates at control_hz give ceil(N·fps/control_hz)
+frames.
 """
 
 from __future__ import annotations
@@ -22,6 +22,8 @@ from cpgexp.schema import LEGS
 SUFFIXES = (".mp4", ".gif")
 STRIP_S = 3.0  # seconds of gait diagram in the strip
 STANCE_LOAD = 0.1  # a leg is in stance when its foot force exceeds this share of m·g
+STANCE_FILTER = 0.3  # weight of the new sample in the strip's low-pass of the foot force
+# (the compliant pads' contact chatters from update to update; the strip shows the stance)
 
 
 class VideoError(ValueError):
@@ -73,24 +75,25 @@ def open_writer(path: Path, fps: float) -> Any:
 
 
 class GaitStrip:
-    """The last STRIP_S seconds of stance (foot force above STANCE_LOAD·m·g) per leg, and
-    the current phase differences, drawn over the bottom of a frame."""
+    """The last STRIP_S seconds of stance (low-passed foot force above STANCE_LOAD·m·g) per
+    leg, and the current phase differences, drawn over the bottom of a frame."""
 
     def __init__(self, control_hz: float, body_weight_n: float) -> None:
         self.stance = np.zeros((len(LEGS), max(2, int(round(STRIP_S * control_hz)))), dtype=bool)
         self.threshold_n = STANCE_LOAD * body_weight_n
-        self.control_hz = control_hz
+        self.load = np.zeros(len(LEGS))
 
     def update(self, foot_force: np.ndarray) -> None:
+        self.load = STANCE_FILTER * np.asarray(foot_force) + (1 - STANCE_FILTER) * self.load
         self.stance = np.roll(self.stance, -1, axis=1)
-        self.stance[:, -1] = np.asarray(foot_force) > self.threshold_n
+        self.stance[:, -1] = self.load > self.threshold_n
 
     def draw(self, frame: np.ndarray, outputs: np.ndarray, time_s: float) -> np.ndarray:
         from PIL import Image, ImageDraw
 
         height, width = frame.shape[:2]
-        strip_h = max(40, height // 6)
-        row_h = (strip_h - 18) / len(LEGS)
+        strip_h = max(64, height // 5)
+        row_h = (strip_h - 16) / len(LEGS)
         left, right = 30, width - 8
         image = Image.fromarray(frame)
         draw = ImageDraw.Draw(image, "RGBA")
@@ -99,7 +102,7 @@ class GaitStrip:
         columns = np.linspace(left, right, self.stance.shape[1] + 1)
         for k, leg in enumerate(LEGS):
             y0 = top + 16 + k * row_h
-            draw.text((4, y0), leg, fill=(0, 0, 0, 255))
+            draw.text((4, y0 + row_h / 2 - 6), leg, fill=(0, 0, 0, 255))
             on = np.flatnonzero(np.diff(np.r_[0, self.stance[k].astype(int), 0]))
             for start, stop in zip(on[::2], on[1::2]):  # one bar per stance
                 draw.rectangle([columns[start], y0 + 1, columns[stop], y0 + row_h - 2],
@@ -117,8 +120,9 @@ class TrialRecorder:
 
     def __init__(self, path: Path, control_hz: float, fps: float = 30.0,
                  size: tuple[int, int] = (640, 480), overlay: bool = True,
-                 on_frame: Callable[[], None] | None = None) -> None:
+                 on_frame: Callable[[], None] | None = None, start_update: int = 0) -> None:
         self.path, self.control_hz, self.fps = Path(path), control_hz, fps
+        self.start_update = start_update
         self.width, self.height = size
         self.overlay = overlay
         self.on_frame = on_frame or (lambda: None)
@@ -131,7 +135,8 @@ class TrialRecorder:
             if self._strip is None:
                 self._strip = GaitStrip(self.control_hz, trial.body_weight_n)
             self._strip.update(trial.observation.grf)
-        if math.floor(n * self.fps / self.control_hz) < self.frames:
+        if n < self.start_update or \
+                math.floor((n - self.start_update) * self.fps / self.control_hz) < self.frames:
             return
         frame = trial.world.render(self.width, self.height)
         if self._strip is not None:

@@ -243,7 +243,7 @@ class QuadrupedWorld:
         """A camera image that follows the body: behind and to the right, looking down."""
         position, _ = self._base_pose(self.body)
         return self.session.render(np.array([position[0], position[1], 0.05]), width, height,
-                                   distance=0.9, yaw_deg=40.0, pitch_deg=-25.0)
+                                   distance=0.75, yaw_deg=40.0, pitch_deg=-22.0)
 
     def close(self) -> None:
         self.session.close()
