@@ -19,8 +19,7 @@ class Observation:
     joint_velocity: np.ndarray  # (12,) rad/s
     base_position: np.ndarray  # (3,) m
     base_rpy: np.ndarray  # (3,) rad
-    # (12,) rad, leg-major like the torques; None from an engine that does not report it
-    joint_position: np.ndarray | None = None
+    joint_position: np.ndarray  # (12,) rad, leg-major like the torques
 
 
 class QuadrupedEngine(Protocol):

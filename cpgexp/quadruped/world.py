@@ -19,15 +19,23 @@ CYCLE_SAMPLES = 24  # poses along the gait cycle whose lowest foot sets the drop
 CYCLE_AMPLITUDE = 0.9  # of the unit CPG circle: a little beyond the SO(2) limit cycle (0.88)
 
 
-def make_engine(robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig,
-                gui: bool = False, render: bool = False) -> QuadrupedEngine:
-    """The engine world `sim.name` selects (imported here, so only the one in use is loaded);
-    render=True prepares it for camera images (render())."""
-    if sim.name == "pybullet":
+def engine_class(engine: str) -> type:
+    """The quadruped world class of a physics engine (`sim.name`); only that one is imported."""
+    if engine == "pybullet":
         from cpgexp.engines.pybullet import QuadrupedWorld
 
-        return QuadrupedWorld(robot, scenario, sim, gui=gui, render=render)
-    raise ValueError(f"sim={sim.name!r} has no quadruped engine; valid: pybullet")
+        return QuadrupedWorld
+    if engine == "mujoco":
+        from cpgexp.engines.mujoco import MujocoQuadrupedWorld
+
+        return MujocoQuadrupedWorld
+    raise ValueError(f"sim={engine!r} has no quadruped engine; valid: pybullet, mujoco")
+
+
+def make_engine(robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig,
+                gui: bool = False, render: bool = False) -> QuadrupedEngine:
+    """The engine world `sim.name` selects; render=True prepares it for camera images."""
+    return engine_class(sim.name)(robot, scenario, sim, gui=gui, render=render)
 
 
 class Quadruped:
