@@ -181,7 +181,7 @@ def run_bench(overrides: list[str], trials: int = 6, memory_trials: int = 200,
         "solver_iterations": cfg.sim.solver_iterations, "raw_steps_per_s": raw_steps_per_s(cfg)})
     each("one full trial", lambda e, cfg: _one_trial(cfg, figures[e]["raw_steps_per_s"]))
     each(f"{trials} trials on 1 worker", lambda e, cfg: {
-        "trials_per_min_1_worker": _trials_per_min(_specs(cfg, trials), 1)[0]})
+        "trials_per_min_1_worker": _trials_per_min(_specs(cfg, trials), 1)})
     each(f"{2 * trials} trials on 2 workers", lambda e, cfg: _two_workers(cfg, trials, figures[e]))
     each(f"memory over {memory_trials} consecutive short trials in one worker",
          lambda e, cfg: _memory(overrides + [f"sim={e}"], cfg, memory_trials))
@@ -219,7 +219,7 @@ def _one_trial(cfg: ExperimentConfig, raw: float) -> dict[str, float]:
 
 
 def _two_workers(cfg: ExperimentConfig, trials: int, so_far: dict[str, float]) -> dict[str, float]:
-    per_min = _trials_per_min(_specs(cfg, 2 * trials), 2)[0]
+    per_min = _trials_per_min(_specs(cfg, 2 * trials), 2)
     return {"trials_per_min_2_workers": per_min,
             "speedup_2_workers": per_min / so_far["trials_per_min_1_worker"],
             "paper_studies_min_2_workers": PAPER_STUDY_TRIALS / per_min}
