@@ -95,3 +95,5 @@ def test_fall_terminates() -> None:
 def test_overrides_are_validated_like_the_cli() -> None:
     with pytest.raises(ConfigError, match="feedback.gain"):
         gym.make("cpgexp/QuadrupedCPG-v0", overrides=["feedback.gain=-1"])
+    with pytest.raises(ValueError, match="sim=mujoco has no camera"):
+        gym.make("cpgexp/QuadrupedCPG-v0", overrides=["sim=mujoco"], render_mode="rgb_array")

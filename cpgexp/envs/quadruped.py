@@ -42,6 +42,9 @@ class _QuadrupedEnv(CpgexpEnv):
                  render_mode: str | None = None, width: int = 640, height: int = 480,
                  energy_weight: float = 1.0) -> None:
         super().__init__(overrides, render_mode, width, height)
+        if render_mode is not None and self.cfg.sim.name != "pybullet":
+            raise ValueError(f"render_mode={render_mode!r}: sim={self.cfg.sim.name} has no "
+                             "camera yet; valid with a render mode: sim=pybullet")
         if not math.isfinite(energy_weight) or energy_weight < 0:
             raise ValueError(f"energy_weight={energy_weight!r}; valid: a finite number >= 0")
         self.energy_weight = float(energy_weight)
