@@ -148,9 +148,11 @@ class MujocoQuadrupedWorld:
     """The QuadrupedWorld contract (cpgexp.engines.pybullet) on MuJoCo."""
 
     def __init__(self, robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig,
-                 gui: bool = False) -> None:
+                 gui: bool = False, render: bool = False) -> None:
         if gui:
             raise ValueError("sim=mujoco has no --gui window; use sim=pybullet for it")
+        if render:
+            raise ValueError("sim=mujoco has no camera yet; record or render with sim=pybullet")
         self.robot_cfg, self.scenario, self.sim = robot, scenario, sim
         self.model = build_model(robot, scenario, sim)
         self.data = mujoco.MjData(self.model)
@@ -241,6 +243,7 @@ class MujocoQuadrupedWorld:
             grf=grf,
             joint_torque=d.efc_force[self._servos].copy(),  # servo rows come first
             joint_velocity=d.qvel[self._dof].copy(),
+            joint_position=d.qpos[self._qpos].copy(),
             base_position=d.qpos[0:3].copy(),
             base_rpy=rpy_from_quat(d.qpos[3:7]),
         )
