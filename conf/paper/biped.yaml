@@ -24,13 +24,13 @@ claims:
     high: 20
   - id: b4_reward_rises
     figure: Fig. 4
-    claim: "the return rises with learning (last 10 iterations above the first 10, pooled over seeds)"
+    claim: "the return rises with learning (last 10 episodes above the first 10, pooled over seeds)"
     paper: "reward rises to its optimal value"
     test: compare
     table: curve
     metric: return
-    a: {iteration: {between: [140, 149]}}
-    b: {iteration: {between: [0, 9]}}
+    a: {episode: {between: [141, 150]}}
+    b: {episode: {between: [1, 10]}}
     direction: greater
     n: 10
   - id: b_walks_after
@@ -64,8 +64,8 @@ claims:
     stat: median
     high: 1.0
 figures:
-  - {kind: curve, name: fig4_learning_curve, table: curve, x: iteration, y: return, smooth: 10,
-     title: "Fig. 4: return per iteration, per learner seed"}
+  - {kind: curve, name: fig4_learning_curve, table: curve, x: episode, y: return, smooth: 10,
+     title: "Fig. 4: return per episode, per learner seed"}
   - {kind: box, name: steps_walked, table: evaluation, metric: steps_walked, by: phase, hue: model,
      order: [before, after], title: "steps walked before and after learning"}
 paper_values: {}

@@ -10,7 +10,7 @@ runs:
 tables:
   curve: "learn-seed*/learning_curve.csv"
   evaluation: "learn-seed*/evaluation.csv"
-  summary: "learn-seed*/params.json"
+  summary: "learn-seed*/summary.json"
 defaults: {trials: all, n: 3, alpha: 0.05}
 claims:
   - id: l3_reward_rises
