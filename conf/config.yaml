@@ -5,6 +5,8 @@ defaults:
   - cpg: so2
   - feedback: pm
   - scenario: normal
+  - perturbation: none
+  - terrain: flat
   - sim: pybullet
   - learner: none
   - /schema/metrics@metrics

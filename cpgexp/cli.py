@@ -136,7 +136,7 @@ def show_config(overrides: Optional[list[str]] = OverridesArg) -> None:
 
 
 def run_study(command: str, overrides: list[str], trials: int | None, jobs: int | None,
-              executor: str, out: Path | None, resume: Path | None, quick: bool) -> None:
+              executor: str, out: Path | None, resume: Path | None, quick: bool) -> Path:
     """Open (or resume) a study, run its missing trials under a progress bar, summarise."""
     with refusals():
         jobs = check_workers(jobs, executor)
@@ -152,6 +152,7 @@ def run_study(command: str, overrides: list[str], trials: int | None, jobs: int 
     finally:
         study.close()
     print_summary(summary, figures, study.swept, study.folder)
+    return study.folder
 
 
 def _run_with_progress(study: Study, todo: list, jobs: int, executor: str) -> None:
@@ -230,6 +231,26 @@ def compare_pm_pr(overrides: Optional[list[str]] = OverridesArg, trials: Optiona
     grid = ["feedback=pm,pr", "scenario=normal,noise,damage,load"]
     run_study("compare-pm-pr", grid + list(overrides or []), trials, jobs, executor, out, resume,
               quick)
+
+
+@app.command()
+def robustness(overrides: Optional[list[str]] = OverridesArg, trials: Optional[int] = TrialsOpt,
+               jobs: Optional[int] = JobsOpt, executor: str = ExecutorOpt,
+               out: Optional[Path] = OutOpt, resume: Optional[Path] = ResumeOpt,
+               quick: bool = QuickOpt) -> None:
+    """One perturbation's size (push, payload, slope, rough, steps) x none/PM/PR/Tegotae, 10
+    seeds: success and recovery against size, and each mechanism's margin with a bootstrap CI."""
+    import pandas as pd
+
+    from cpgexp.studies.robustness import robustness_grid
+
+    grid = list(overrides or [])
+    if resume is None:
+        with refusals():
+            grid = robustness_grid(grid)
+    folder = run_study("robustness", grid, trials or 10, jobs, executor, out, resume, quick)
+    if (folder / "margins.csv").is_file():
+        console.print(pd.read_csv(folder / "margins.csv").to_string(index=False))
 
 
 @app.command()

@@ -22,9 +22,12 @@ from omegaconf.errors import OmegaConfBaseException
 
 from cpgexp.metrics import CONVERGENCE_METHODS, GAITS, PROFILES
 from cpgexp.resources import conf_dir
-from cpgexp.schema import SCHEMAS, ConfigError, MetricsConfig
+from cpgexp.schema import SCHEMAS, ConfigError, MetricsConfig, PerturbationConfig, TerrainConfig
 
 TOP_LEVEL = ("metrics", "seed")
+# groups added after studies were saved: a config without them means their default, and at
+# their default they are left out of the trial key, so every earlier trial keeps its key
+OPTIONAL_GROUPS = {"perturbation": PerturbationConfig, "terrain": TerrainConfig}
 
 
 def register_schemas() -> None:
@@ -46,6 +49,8 @@ class ExperimentConfig:
     scenario: Any
     sim: Any
     learner: Any
+    perturbation: PerturbationConfig = field(default_factory=PerturbationConfig)
+    terrain: TerrainConfig = field(default_factory=TerrainConfig)
     metrics: MetricsConfig = field(default_factory=MetricsConfig)
     seed: int = 0
 
@@ -62,6 +67,8 @@ class ExperimentConfig:
 
 def config_key(config: dict[str, Any]) -> str:
     """The trial key of a config dictionary (as ExperimentConfig.to_dict gives it)."""
+    config = {k: v for k, v in config.items()
+              if not (k in OPTIONAL_GROUPS and v == dataclasses.asdict(OPTIONAL_GROUPS[k]()))}
     text = json.dumps(config, sort_keys=True, default=str)
     return hashlib.sha1(text.encode()).hexdigest()[:12]
 
@@ -115,6 +122,7 @@ def from_dict(data: dict[str, Any]) -> ExperimentConfig:
     if extra:
         raise ConfigError(f"unknown top-level key(s) {sorted(extra)}; valid: "
                           f"{', '.join(list(SCHEMAS) + list(TOP_LEVEL))}")
+    data = {**{g: {"name": schema.name} for g, schema in OPTIONAL_GROUPS.items()}, **data}
     missing = [group for group in SCHEMAS if group not in data]
     if missing:
         raise ConfigError(f"missing config group(s) {missing}; valid: {', '.join(SCHEMAS)}")
@@ -135,6 +143,9 @@ def from_dict(data: dict[str, Any]) -> ExperimentConfig:
     seed = data.get("seed", 0)
     if not isinstance(seed, int) or isinstance(seed, bool):
         raise ConfigError(f"seed={seed!r} is not an integer")
+    if parts["feedback"].name == "tegotae" and getattr(parts["robot"], "stance_phase_deg", 0) is None:
+        raise ConfigError("feedback=tegotae needs the stance phase of a designed motor map; "
+                          "valid: robot.stance_phase_deg set (not null)")
     return ExperimentConfig(metrics=metrics, seed=seed, **parts)
 
 

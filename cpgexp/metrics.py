@@ -263,3 +263,16 @@ def load_phases(grf: np.ndarray, period_samples: float, tolerance: float = 0.1) 
         if np.all(d <= tolerance):
             gait = name
     return LoadPhases(tuple(float(v) for v in lag), float(np.mean(share)), gait)
+
+
+def recovery_time(phi_std: np.ndarray, event: int, threshold: float = 0.7,
+                  hold: int = 120) -> int | None:
+    """Samples from `event` until φ^std lies at or below `threshold` for `hold` samples in a
+    row (0 if it never left), or None if it never does again: the re-convergence after a
+    timed fault. Needs a full hold window before the trace ends."""
+    below = np.asarray(phi_std[event:]) <= threshold
+    if below.size < hold:
+        return None
+    runs = np.convolve(below.astype(int), np.ones(hold, dtype=int), mode="valid")
+    hits = np.flatnonzero(runs == hold)
+    return int(hits[0]) if hits.size else None

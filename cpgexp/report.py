@@ -221,3 +221,30 @@ def phase_response_figure(curves: dict[str, tuple[np.ndarray, np.ndarray]], titl
     fig.savefig(path, dpi=120)
     plt.close(fig)
     return path
+
+
+def robustness_figures(table: pd.DataFrame, figures: Path, size_label: str) -> list[Path]:
+    """Success (and upright) rate and recovery time against perturbation size, one line per
+    mechanism (cpgexp.studies.robustness.per_size)."""
+    figures.mkdir(exist_ok=True)
+    timed = table["recovery_median_s"].notna().any()
+    panels = (("success_rate", "success rate", "robustness_success.png"),
+              ("recovery_median_s" if timed else "T_median_s",
+               "median recovery time [s]" if timed else "median convergence time T [s]",
+               "robustness_recovery.png"))
+    drawn = []
+    for column, label, name in panels:
+        fig, ax = plt.subplots(figsize=(5, 3.5))
+        for mechanism, g in table.groupby("feedback", sort=True):
+            ax.plot(g["size"], g[column], marker="o", label=mechanism)
+        if column == "success_rate":
+            ax.axhline(0.8, color="grey", lw=0.8, ls="--")
+            ax.set_ylim(-0.05, 1.05)
+        ax.set_xlabel(size_label)
+        ax.set_ylabel(label)
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        fig.savefig(figures / name, dpi=120)
+        plt.close(fig)
+        drawn.append(figures / name)
+    return drawn

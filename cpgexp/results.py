@@ -24,6 +24,9 @@ EXTRA_COLUMNS = ["metrics_profile", "not_converged_why", "touch_s", "orbit_offse
                  "forward_m", "target_distance_rad", "cpg_period_s", "load_phase_RH",
                  "load_phase_LF", "load_phase_LH", "load_coherence", "gait_load",
                  "grf_RF", "grf_RH", "grf_LF", "grf_LH"]
+# written only by studies with a perturbation or terrain (older tables keep their header)
+ROBUSTNESS_COLUMNS = ["perturbation", "terrain", "perturbation_size", "fault_s", "recovery_s",
+                      "recovered", "fell_after", "distance_after_m", "gait_after"]
 RESULT_FILES = ("trials.csv", "config.yaml", "summary.csv")
 LOCK_FILE = ".lock"
 STATUSES = ("ok", "fell", "diverged", "error")
@@ -114,8 +117,9 @@ class FolderLock:
         self.release()
 
 
-def columns_for(swept: Iterable[str] = ()) -> list[str]:
-    return CORE_COLUMNS + [key for key in swept if key not in CORE_COLUMNS] + EXTRA_COLUMNS
+def columns_for(swept: Iterable[str] = (), robustness: bool = False) -> list[str]:
+    return (CORE_COLUMNS + [key for key in swept if key not in CORE_COLUMNS] + EXTRA_COLUMNS
+            + (ROBUSTNESS_COLUMNS if robustness else []))
 
 
 def _cell(value: object) -> object:

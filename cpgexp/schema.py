@@ -128,6 +128,25 @@ class SO2Config:
         check_range(self, "diagonal", 0.0, 5.0, low_open=True)
 
 
+@dataclass
+class HopfConfig:
+    """A Hopf oscillator per leg, Euler-stepped once per control update:
+    z' = z + ((μ - |z|²) z / τ + i ω) z-step, with z = o2 + i o1, so o1 = A sin ψ, o2 = A cos ψ
+    as on the SO(2) limit cycle (the motor map and metrics work unchanged). A = `amplitude`
+    (0.88, the SO(2) cycle's), period in updates (51, the SO(2) default's), relaxation rate
+    towards the cycle per update."""
+
+    name: str = "hopf"
+    amplitude: float = 0.88
+    period_updates: float = 51.0
+    relaxation: float = 0.1
+
+    def __post_init__(self) -> None:
+        check_range(self, "amplitude", 0.0, 1.0, low_open=True)
+        check_range(self, "period_updates", 4.0, 10000.0)
+        check_range(self, "relaxation", 0.0, 0.5, low_open=True)
+
+
 # --------------------------------------------------------------------------- feedback
 @dataclass
 class PhaseModulationConfig:
@@ -149,6 +168,18 @@ class PhaseResetConfig:
 
     def __post_init__(self) -> None:
         check_range(self, "threshold", 0.0, 10.0)
+
+
+@dataclass
+class TegotaeConfig:
+    """Owaki's Tegotae rule dφ/dt = ω − σ N cos φ (cpgexp.feedback.tegotae): σ in rad/s per
+    body weight of load (N in units of m g)."""
+
+    name: str = "tegotae"
+    sigma: float = 20.0
+
+    def __post_init__(self) -> None:
+        check_range(self, "sigma", 0.0, 1000.0)
 
 
 @dataclass
@@ -175,6 +206,78 @@ class ScenarioConfig:
         if self.locked_leg not in ("",) + LEGS:
             raise ConfigError(f"scenario.locked_leg={self.locked_leg!r} is not a leg; "
                               f"valid: '' (none), {', '.join(LEGS)}")
+
+
+PERTURBATIONS = ("none", "lock", "payload", "sensor", "push")
+
+
+@dataclass
+class PerturbationConfig:
+    """A timed perturbation after release (cpgexp.quadruped.perturbations), composable with
+    scenario=: `lock` holds `leg`'s hip2 and knee from t_s (as S3), `payload` welds
+    payload_kg onto the body at t_s (as S4), `sensor` makes `leg`'s sensed GRF read 0
+    (sensor_mode=zero) or stick at its value (stick) from t_s, `push` applies impulse_ns N·s
+    to the body over push_s, along `direction`, every interval_s from t_s (a seeded random
+    sign per push)."""
+
+    name: str = "none"
+    t_s: float = 20.0
+    leg: str = "RF"
+    payload_kg: float = 0.6
+    payload_offset_x_m: float = -0.1
+    sensor_mode: str = "zero"
+    impulse_ns: float = 0.0
+    interval_s: float = 5.0
+    push_s: float = 0.1
+    direction: str = "lateral"
+
+    def __post_init__(self) -> None:
+        if self.name not in PERTURBATIONS:
+            raise ConfigError(f"perturbation={self.name!r} is unknown; valid: {', '.join(PERTURBATIONS)}")
+        check_range(self, "t_s", 0.0, 3600.0)
+        check_range(self, "payload_kg", 0.0, 5.0)
+        check_range(self, "payload_offset_x_m", -0.15, 0.15)
+        check_range(self, "impulse_ns", 0.0, 100.0)
+        check_range(self, "interval_s", 0.0, 3600.0, low_open=True)
+        check_range(self, "push_s", 0.0, 1.0, low_open=True)
+        if self.leg not in LEGS:
+            raise ConfigError(f"perturbation.leg={self.leg!r} is not a leg; valid: {', '.join(LEGS)}")
+        if self.sensor_mode not in ("zero", "stick"):
+            raise ConfigError(f"perturbation.sensor_mode={self.sensor_mode!r} is unknown; "
+                              "valid: zero, stick")
+        if self.direction not in ("lateral", "longitudinal"):
+            raise ConfigError(f"perturbation.direction={self.direction!r} is unknown; "
+                              "valid: lateral, longitudinal")
+
+
+TERRAINS = ("flat", "slope", "rough", "steps")
+
+
+@dataclass
+class TerrainConfig:
+    """The ground (cpgexp.quadruped.terrain): `slope` tilts gravity by slope_deg so that
+    walking forward (+x) is uphill on the plane; `rough` is a seeded heightfield of peak
+    amplitude_m made of cosines of wavelength_m; `steps` rise by step_height_m every
+    step_length_m forward of the start."""
+
+    name: str = "flat"
+    slope_deg: float = 0.0
+    amplitude_m: float = 0.0
+    wavelength_m: float = 0.2
+    step_height_m: float = 0.0
+    step_length_m: float = 0.3
+    seed_offset: int = 0       # the heightfield's seed is the trial seed plus this
+
+    def __post_init__(self) -> None:
+        if self.name not in TERRAINS:
+            raise ConfigError(f"terrain={self.name!r} is unknown; valid: {', '.join(TERRAINS)}")
+        check_range(self, "slope_deg", -45.0, 45.0)
+        if abs(self.slope_deg) >= 45.0:
+            raise ConfigError(f"terrain.slope_deg={self.slope_deg!r} is out of range; valid: (-45, 45)")
+        check_range(self, "amplitude_m", 0.0, 0.05)
+        check_range(self, "wavelength_m", 0.02, 10.0)
+        check_range(self, "step_height_m", 0.0, 0.05)
+        check_range(self, "step_length_m", 0.05, 10.0)
 
 
 # --------------------------------------------------------------------------- sim
@@ -467,9 +570,12 @@ class NnrlConfig:
 
 SCHEMAS: dict[str, dict[str, type]] = {
     "robot": {"quadruped": QuadrupedConfig, "looper": LooperConfig, "biped3": Biped3Config},
-    "cpg": {"so2": SO2Config},
-    "feedback": {"pm": PhaseModulationConfig, "pr": PhaseResetConfig, "none": NoFeedbackConfig},
+    "cpg": {"so2": SO2Config, "hopf": HopfConfig},
+    "feedback": {"pm": PhaseModulationConfig, "pr": PhaseResetConfig, "none": NoFeedbackConfig,
+                 "tegotae": TegotaeConfig},
     "scenario": {name: ScenarioConfig for name in ("normal", "noise", "damage", "load")},
+    "perturbation": {name: PerturbationConfig for name in PERTURBATIONS},
+    "terrain": {name: TerrainConfig for name in TERRAINS},
     "sim": {"pybullet": SimConfig, "mujoco": MujocoSimConfig},
     "learner": {"none": NoLearnerConfig, "cpg_actor_critic": CpgActorCriticConfig,
                 "nnrl": NnrlConfig},

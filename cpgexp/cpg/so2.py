@@ -40,6 +40,15 @@ class SO2Oscillators:
         """W o(n) + b: the activation the oscillator would reach with no feedback."""
         return self.weights @ self.outputs + self.bias
 
+    @staticmethod
+    def output_of(activation: np.ndarray) -> np.ndarray:
+        return np.tanh(activation)
+
+    @staticmethod
+    def input_for(outputs: np.ndarray) -> np.ndarray:
+        """The activation that gives these outputs (the inverse of output_of)."""
+        return np.arctanh(np.clip(outputs, -0.999999, 0.999999))
+
     def step(self, feedback: np.ndarray | None = None) -> np.ndarray:
         """Advance one update and return the new outputs (2, K)."""
         a = self.recurrent_input()

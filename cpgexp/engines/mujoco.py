@@ -40,7 +40,7 @@ import math
 import mujoco
 import numpy as np
 
-from cpgexp.quadruped.model import JOINTS_PER_LEG, Observation
+from cpgexp.quadruped.model import JOINTS_PER_LEG, Ground, Observation
 from cpgexp.schema import LEGS, MujocoSimConfig, QuadrupedConfig, ScenarioConfig, SimConfig
 from cpgexp.world import GRAVITY
 from cpgexp.resources import resolve_path
@@ -54,7 +54,11 @@ AABB_MARGIN_M = 0.001
 SERVO_IMPEDANCE = 0.99
 
 
-def build_model(robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig) -> mujoco.MjModel:
+LATE_PAYLOAD_MASS_KG = 1e-6  # a timed payload rides along weightless until it is attached
+
+
+def build_model(robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig,
+                ground: Ground | None = None, late_payload=None) -> mujoco.MjModel:
     """Compile the URDF plus floor, servos, pads, sensors, hold weld and payload."""
     urdf = resolve_path(robot.urdf)
     if not urdf.is_file():
@@ -62,7 +66,7 @@ def build_model(robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig
     spec = mujoco.MjSpec.from_file(str(urdf))
     spec.compiler.fusestatic = False  # keep the S4 payload a body of its own (URDF default: fused)
     spec.option.timestep = 1.0 / (sim.control_hz * sim.physics_substeps)
-    spec.option.gravity = [0.0, 0.0, -GRAVITY]
+    spec.option.gravity = ground.gravity.tolist() if ground is not None else [0.0, 0.0, -GRAVITY]
     spec.option.integrator = mujoco.mjtIntegrator.mjINT_EULER  # semi-implicit; no damping to treat
     spec.option.jacobian = mujoco.mjtJacobian.mjJAC_DENSE  # 18 dofs: dense is ~8 % faster
     spec.option.iterations = sim.solver_iterations
@@ -82,8 +86,12 @@ def build_model(robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig
     base = spec.body("base")
     base.add_freejoint(name="root")
     mu = robot.foot_friction ** 2  # Bullet's combined friction is the product of both bodies'
-    floor = spec.worldbody.add_geom(name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE,
-                                    size=[0, 0, 1], friction=[mu, 0, 0], contype=0, conaffinity=1)
+    field = ground.heightfield if ground is not None else None
+    if field is None:
+        floor = spec.worldbody.add_geom(name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE,
+                                        size=[0, 0, 1], friction=[mu, 0, 0], contype=0, conaffinity=1)
+    else:
+        floor = _add_heightfield(spec, field, mu)
     floor.condim = 3
     robot_mass = sum(b.mass for b in spec.bodies)
     feet = [spec.body(f"{leg}_shank") for leg in LEGS]
@@ -125,7 +133,25 @@ def build_model(robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig
         payload.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=(PAYLOAD_SIZE_M / 2).tolist(),
                          mass=scenario.payload_kg, contype=0 if feet_only else 1, conaffinity=0,
                          friction=[mu, 0, 0])
+    if late_payload is not None:
+        body = base.add_body(name="late_payload", pos=list(late_payload.centre_m))
+        body.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=(np.array(late_payload.size_m) / 2).tolist(),
+                      mass=LATE_PAYLOAD_MASS_KG, contype=0, conaffinity=0)
     return spec.compile()
+
+
+def _add_heightfield(spec: mujoco.MjSpec, field, mu: float):
+    """The terrain as an hfield geom: MuJoCo's elevation is data in [0, 1] times size[2]
+    above the geom, rows along y and x varying fastest, as the Heightfield stores it."""
+    h = field.heights
+    low, span = float(h.min()), max(float(np.ptp(h)), 1e-6)
+    ny, nx = h.shape
+    spec.add_hfield(name="terrain", nrow=ny, ncol=nx,
+                    size=[(nx - 1) * field.spacing / 2, (ny - 1) * field.spacing / 2, span, 0.1],
+                    userdata=((h - low) / span).ravel().tolist())
+    x, y = field.centre
+    return spec.worldbody.add_geom(name="floor", type=mujoco.mjtGeom.mjGEOM_HFIELD, hfieldname="terrain",
+                                   pos=[x, y, low], friction=[mu, 0, 0], contype=0, conaffinity=1)
 
 
 def _index(indices: list[int]) -> slice | np.ndarray:
@@ -148,11 +174,11 @@ class MujocoQuadrupedWorld:
     """The QuadrupedWorld contract (cpgexp.engines.pybullet) on MuJoCo."""
 
     def __init__(self, robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig,
-                 gui: bool = False) -> None:
+                 gui: bool = False, ground: Ground | None = None, late_payload=None) -> None:
         if gui:
             raise ValueError("sim=mujoco has no --gui window; use sim=pybullet for it")
         self.robot_cfg, self.scenario, self.sim = robot, scenario, sim
-        self.model = build_model(robot, scenario, sim)
+        self.model = build_model(robot, scenario, sim, ground, late_payload)
         self.data = mujoco.MjData(self.model)
         m = self.model
         names = [f"{leg}_{j}" for leg in LEGS for j in JOINTS_PER_LEG]
@@ -170,7 +196,10 @@ class MujocoQuadrupedWorld:
         self._foot_radius = float(m.site_size[self._feet[0], 0]) / 1.5
         self._hold = m.equality("hold").id
         payload = m.body("payload").id if scenario.payload_kg > 0 else -1
-        self.robot_mass = float(sum(m.body_mass[b] for b in range(1, m.nbody) if b != payload))
+        self._late_payload = (m.body("late_payload").id, late_payload) if late_payload else None
+        late = self._late_payload[0] if late_payload else -1
+        self._base = m.body("base").id
+        self.robot_mass = float(sum(m.body_mass[b] for b in range(1, m.nbody) if b not in (payload, late)))
         self.payload_mass = float(m.body_mass[payload]) if payload >= 0 else 0.0
         self._locked = np.zeros((len(LEGS), 3), dtype=bool)
         if scenario.locked_leg:
@@ -186,6 +215,23 @@ class MujocoQuadrupedWorld:
     @property
     def total_mass(self) -> float:
         return self.robot_mass + self.payload_mass
+
+    def lock_leg(self, leg: int) -> None:
+        """From now on, hold the leg's hip2 and knee at the locked pose (S3 mid-gait)."""
+        self._locked[leg, 1:] = True
+        self._any_locked = True
+
+    def attach_payload(self) -> None:
+        """Give the weightless payload body its mass (MuJoCo reads body_mass every step)."""
+        body, load = self._late_payload
+        scale = load.mass_kg / self.model.body_mass[body]
+        self.model.body_mass[body] = load.mass_kg
+        self.model.body_inertia[body] *= scale
+        self.payload_mass = load.mass_kg
+
+    def set_push(self, force: np.ndarray) -> None:
+        """A world-frame force on the body's centre of mass during the next update, N."""
+        self.data.xfrc_applied[self._base, :3] = force
 
     def hold_in_air(self, height: float) -> None:
         """Fix the body at `height`, level (legs free to move), as the paper's initialisation."""

@@ -20,7 +20,7 @@ import math
 import numpy as np
 
 from cpgexp.engines import silenced_stdio
-from cpgexp.quadruped.model import JOINTS_PER_LEG, Observation
+from cpgexp.quadruped.model import JOINTS_PER_LEG, Ground, Observation
 from cpgexp.quadruped.scenarios import LOCKED_JOINT_TORQUE_NM, locked_joints, payload
 from cpgexp.resources import resolve_path
 from cpgexp.schema import LEGS, QuadrupedConfig, ScenarioConfig, SimConfig
@@ -49,7 +49,7 @@ class PyBulletSession:
 
 class QuadrupedWorld:
     def __init__(self, robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig,
-                 gui: bool = False) -> None:
+                 gui: bool = False, ground: Ground | None = None, late_payload=None) -> None:
         urdf = resolve_path(robot.urdf)
         if not urdf.is_file():
             raise FileNotFoundError(f"robot.urdf: no such file: {urdf}")
@@ -58,11 +58,12 @@ class QuadrupedWorld:
         c = self.client = self.session.client
         self._force_magnitude = robot.grf_sensing == "magnitude"
         c.setAdditionalSearchPath(pybullet_data.getDataPath())
-        c.setGravity(0, 0, -GRAVITY)
+        c.setGravity(*(ground.gravity.tolist() if ground is not None else (0, 0, -GRAVITY)))
         c.setPhysicsEngineParameter(fixedTimeStep=1.0 / (sim.control_hz * sim.physics_substeps),
                                     numSolverIterations=sim.solver_iterations,
                                     deterministicOverlappingPairs=1)
-        self.plane = c.loadURDF("plane.urdf")
+        field = ground.heightfield if ground is not None else None
+        self.plane = c.loadURDF("plane.urdf") if field is None else self._load_heightfield(field)
         c.changeDynamics(self.plane, -1, lateralFriction=robot.foot_friction)
         self.body = c.loadURDF(str(urdf), [0, 0, 0.5], flags=pybullet.URDF_USE_INERTIA_FROM_FILE)
         names = {c.getJointInfo(self.body, j)[1].decode(): j for j in range(c.getNumJoints(self.body))}
@@ -89,6 +90,8 @@ class QuadrupedWorld:
         self._payload = payload(scenario)
         if self._payload is not None:
             self._add_payload()
+        self._late_payload = late_payload
+        self._push: list[float] | None = None
         # BulletClient builds a new partial on every attribute access: bind the per-update
         # calls once (a tenth of the controller's cost otherwise)
         self._step_simulation = c.stepSimulation
@@ -119,6 +122,38 @@ class QuadrupedWorld:
         c.createConstraint(self.body, -1, self.payload, -1, pybullet.JOINT_FIXED, [0, 0, 0],
                            on_top, [0, 0, 0])
         self.payload_mass = load.mass_kg
+
+    def _load_heightfield(self, field) -> int:
+        """The terrain as a static heightfield body (PyBullet centres the shape on its height
+        range, hence the base height)."""
+        c, h = self.client, field.heights
+        shape = c.createCollisionShape(
+            pybullet.GEOM_HEIGHTFIELD, meshScale=[field.spacing, field.spacing, 1.0],
+            heightfieldData=h.ravel().tolist(), numHeightfieldRows=h.shape[1],
+            numHeightfieldColumns=h.shape[0])
+        x, y = field.centre
+        return c.createMultiBody(0, shape, basePosition=[x, y, (h.max() + h.min()) / 2])
+
+    def lock_leg(self, leg: int) -> None:
+        """From now on, hold the leg's hip2 and knee at the locked pose (S3 mid-gait)."""
+        self._locked[leg, 1:] = True
+
+    def attach_payload(self) -> None:
+        """Weld the timed payload onto the body where it stands now."""
+        c, load = self.client, self._late_payload
+        half = (np.array(load.size_m) / 2).tolist()
+        shape = c.createCollisionShape(pybullet.GEOM_BOX, halfExtents=half)
+        position, orientation = c.getBasePositionAndOrientation(self.body)
+        where, _ = c.multiplyTransforms(position, orientation, list(load.centre_m), [0, 0, 0, 1])
+        self.payload = c.createMultiBody(load.mass_kg, shape, basePosition=where,
+                                         baseOrientation=orientation)
+        c.createConstraint(self.body, -1, self.payload, -1, pybullet.JOINT_FIXED, [0, 0, 0],
+                           list(load.centre_m), [0, 0, 0])
+        self.payload_mass = load.mass_kg
+
+    def set_push(self, force: np.ndarray) -> None:
+        """A world-frame force on the body's origin during the next update, N."""
+        self._push = force.tolist() if np.any(force) else None
 
     def hold_in_air(self, height: float) -> None:
         """Fix the body at `height` (legs free to move), as the paper's initialisation does."""
@@ -169,6 +204,9 @@ class QuadrupedWorld:
         substeps = self.sim.physics_substeps
         sample_every = 1 if self.sim.grf_every_substep else substeps
         for substep in range(1, substeps + 1):
+            if self._push is not None:  # external forces last one physics step
+                self.client.applyExternalForce(self.body, -1, self._push,
+                                               self._base_pose(self.body)[0], pybullet.WORLD_FRAME)
             self._step_simulation()
             if substep % sample_every == 0:
                 points = self._contact_points(self.body, self.plane)

@@ -21,6 +21,15 @@ class Observation:
     base_rpy: np.ndarray  # (3,) rad
 
 
+@dataclass(frozen=True)
+class Ground:
+    """A non-flat ground (cpgexp.quadruped.terrain): gravity (3,) m/s² and a heightfield or
+    None for the plane."""
+
+    gravity: np.ndarray
+    heightfield: object | None
+
+
 class QuadrupedEngine(Protocol):
     """What an engine's quadruped world offers (engines.pybullet.QuadrupedWorld and its
     MuJoCo twin); quadruped.world.Quadruped builds the episode protocol from these."""
@@ -37,5 +46,12 @@ class QuadrupedEngine(Protocol):
     def step(self, hip2_knee: np.ndarray, locked_pose: np.ndarray | None = None) -> Observation: ...
 
     def foot_depth(self, hip2_knee: np.ndarray) -> float: ...
+
+    # timed perturbations (cpgexp.quadruped.perturbations)
+    def lock_leg(self, leg: int) -> None: ...
+
+    def attach_payload(self) -> None: ...
+
+    def set_push(self, force: np.ndarray) -> None: ...
 
     def close(self) -> None: ...

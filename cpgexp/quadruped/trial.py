@@ -13,12 +13,16 @@ import numpy as np
 
 from cpgexp import __version__
 from cpgexp.config import ExperimentConfig
+from cpgexp.cpg.hopf import HopfOscillators, cycle_start
 from cpgexp.cpg.so2 import SO2Oscillators, limit_cycle_state, so2_weights
 from cpgexp.feedback import Feedback, NoFeedback
 from cpgexp.feedback.phase_modulation import PhaseModulation
 from cpgexp.feedback.phase_reset import PhaseReset
+from cpgexp.feedback.tegotae import Tegotae
 from cpgexp.cpg import period_from_zero_crossings
-from cpgexp.metrics import cost_of_transport, gait_metrics, load_phases, mechanical_power
+from cpgexp.metrics import (cost_of_transport, gait_metrics, load_phases, mechanical_power,
+                            phase_differences, phase_std_sum, recovery_time)
+from cpgexp.quadruped.perturbations import SensorFault, event_update
 from cpgexp.quadruped.sensors import GrfSensor
 from cpgexp.quadruped.world import Quadruped
 from cpgexp.schema import LEGS
@@ -49,28 +53,57 @@ def make_feedback(cfg: ExperimentConfig, body_weight_n: float) -> Feedback:
         return PhaseModulation(fb.gain, body_weight_n)
     if fb.name == "pr":
         return PhaseReset(fb.threshold, body_weight_n, len(LEGS))
+    if fb.name == "tegotae":
+        return Tegotae(fb.sigma, body_weight_n, cfg.sim.control_hz,
+                       np.radians(cfg.robot.stance_phase_deg))
     return NoFeedback()
+
+
+def make_cpg(cfg: ExperimentConfig, rng: np.random.Generator):
+    """The four legs' oscillators, all at the same point of their cycle (+ seeded jitter)."""
+    c, jitter = cfg.cpg, cfg.sim.cpg_jitter
+    if c.name == "hopf":
+        point = cycle_start(c.amplitude)
+    else:
+        weights = so2_weights(c.mi, c.diagonal, c.base)
+        point = limit_cycle_state(weights, c.bias)
+    start = np.tile(point[:, None], (1, len(LEGS)))
+    start = start + rng.normal(0.0, jitter, start.shape) if jitter > 0 else start
+    if c.name == "hopf":
+        return HopfOscillators(c.amplitude, c.period_updates, c.relaxation, start)
+    return SO2Oscillators(weights, c.bias, start)
 
 
 def feedback_param(cfg: ExperimentConfig) -> float:
     return {"pm": getattr(cfg.feedback, "gain", None),
-            "pr": getattr(cfg.feedback, "threshold", None)}.get(cfg.feedback.name, float("nan"))
+            "pr": getattr(cfg.feedback, "threshold", None),
+            "tegotae": getattr(cfg.feedback, "sigma", None)}.get(cfg.feedback.name, float("nan"))
+
+
+def perturbation_size(cfg: ExperimentConfig) -> float:
+    """The one number a robustness study sweeps for this trial's perturbation or terrain."""
+    p, t = cfg.perturbation, cfg.terrain
+    sizes = {"push": p.impulse_ns, "payload": p.payload_kg}
+    if p.name in sizes:
+        return float(sizes[p.name])
+    return float({"slope": t.slope_deg, "rough": t.amplitude_m,
+                  "steps": t.step_height_m}.get(t.name, float("nan")))
 
 
 def simulate(cfg: ExperimentConfig, gui: bool = False) -> tuple[Trace, dict]:
     """Run one trial; returns its trace and the facts the metrics need."""
     rng = np.random.default_rng(cfg.seed)
     sim = cfg.sim
-    weights = so2_weights(cfg.cpg.mi, cfg.cpg.diagonal, cfg.cpg.base)
-    start = np.tile(limit_cycle_state(weights, cfg.cpg.bias)[:, None], (1, len(LEGS)))
-    start = start + rng.normal(0.0, sim.cpg_jitter, start.shape) if sim.cpg_jitter > 0 else start
-    cpg = SO2Oscillators(weights, cfg.cpg.bias, start)
-    world = Quadruped(cfg.robot, cfg.scenario, sim, gui=gui)
+    cpg = make_cpg(cfg, rng)
+    world = Quadruped(cfg.robot, cfg.scenario, sim, gui=gui, perturbation=cfg.perturbation,
+                      terrain=cfg.terrain, seed=cfg.seed)
     try:
         motor_map = world.motor_map
         body_weight_n = world.robot_mass * GRAVITY
         feedback = make_feedback(cfg, body_weight_n)
         sensor = GrfSensor(cfg.scenario, body_weight_n, rng, cfg.robot.grf_filter)
+        event = event_update(cfg.perturbation, sim.control_hz)
+        fault = SensorFault(cfg.perturbation, None if event is None else event + sim.hold_updates)
         world.reset(cfg.seed, motor_map(cpg.outputs))
 
         hold = sim.hold_updates
@@ -80,7 +113,7 @@ def simulate(cfg: ExperimentConfig, gui: bool = False) -> tuple[Trace, dict]:
                       np.empty((total, 3)), np.empty((total, 3)))
         for n in range(total):
             obs = world.step(motor_map(cpg.outputs))
-            sensed = sensor(obs.grf)
+            sensed = sensor(fault(obs.grf))
             trace.cpg_outputs[n] = cpg.outputs
             trace.grf[n] = sensed
             trace.contact_force[n] = obs.grf
@@ -94,6 +127,43 @@ def simulate(cfg: ExperimentConfig, gui: bool = False) -> tuple[Trace, dict]:
     finally:
         world.close()
     return trace, facts
+
+
+def fallen(position: np.ndarray, rpy: np.ndarray, standing_height: float) -> bool:
+    """Body below half its standing height, or tipped more than 60° from upright."""
+    upright = np.cos(rpy[:, 0]) * np.cos(rpy[:, 1])  # z-component of the body's up axis
+    return bool(np.min(position[:, 2]) < 0.5 * standing_height
+                or np.min(upright) < np.cos(np.radians(60)))
+
+
+RECOVERY_WINDOW_S = 10.0  # distance is counted over this long after the fault
+RECOVERY_HOLD_S = 2.0  # re-converged: φ^std below threshold this long in a row
+GAIT_AFTER_SKIP_S = 5.0  # the new gait's load phases skip this much transient
+
+
+def recovery(cfg: ExperimentConfig, trace: Trace, facts: dict) -> dict:
+    """After a timed perturbation (docs/robustness.md): re-convergence time, fall, the
+    distance in the next 10 s and the load gait from 5 s after the fault to the end."""
+    m, rate = cfg.metrics, trace.rate_hz
+    event = event_update(cfg.perturbation, rate)
+    outputs = trace.cpg_outputs[trace.release:]
+    if event is None or event >= len(outputs):
+        return {}
+    position, rpy = trace.base_position[trace.release:], trace.base_rpy[trace.release:]
+    phi_std = phase_std_sum(phase_differences(outputs), m.window, m.profile)
+    back = recovery_time(phi_std, event, m.threshold, int(round(RECOVERY_HOLD_S * rate)))
+    end = min(len(position) - 1, event + int(round(RECOVERY_WINDOW_S * rate)))
+    tail = slice(min(event + int(round(GAIT_AFTER_SKIP_S * rate)), len(outputs) - 2), None)
+    periods = [period_from_zero_crossings(outputs[tail, 0, k], settle=0.0)[0]
+               for k in range(outputs.shape[2])]
+    period = float(np.nanmean(periods)) if np.isfinite(periods).any() else float("nan")
+    load = load_phases(trace.contact_force[trace.release:][tail], period, m.load_tolerance_cycles)
+    return {"fault_s": event / rate,
+            "recovery_s": back / rate if back is not None else float("nan"),
+            "recovered": back is not None,
+            "fell_after": fallen(position[event:], rpy[event:], facts["standing_height"]),
+            "distance_after_m": float(np.linalg.norm(position[end, :2] - position[event, :2])),
+            "gait_after": load.gait}
 
 
 def evaluate(cfg: ExperimentConfig, trace: Trace, facts: dict) -> dict:
@@ -111,10 +181,7 @@ def evaluate(cfg: ExperimentConfig, trace: Trace, facts: dict) -> dict:
                         distance_threshold=m.distance_threshold_rad, last_s=m.last_s,
                         tolerance=m.success_tolerance_rad)
     rpy = trace.base_rpy[after]
-    upright = np.cos(rpy[:, 0]) * np.cos(rpy[:, 1])  # z-component of the body's up axis
-    # fallen: body below half its standing height, or tipped more than 60° from upright
-    fell = bool(np.min(position[:, 2]) < 0.5 * facts["standing_height"]
-                or np.min(upright) < np.cos(np.radians(60)))
+    fell = fallen(position, rpy, facts["standing_height"])
     forward_m = float(position[-1, 0] - position[0, 0])
     # COT over the formed locomotion: from convergence on, else from the analysis start
     start = gait.start + (gait.convergence_index or 0)
@@ -156,6 +223,10 @@ def evaluate(cfg: ExperimentConfig, trace: Trace, facts: dict) -> dict:
         # mean sensed GRF per leg over the last seconds: the paper's Fig. 10-11 distributions
         **{f"grf_{leg}": float(v) for leg, v in
            zip(LEGS, trace.grf[after][-int(round(m.last_s * trace.rate_hz)):].mean(axis=0))},
+        "perturbation": cfg.perturbation.name,
+        "terrain": cfg.terrain.name,
+        "perturbation_size": perturbation_size(cfg),
+        **recovery(cfg, trace, facts),
     }
 
 

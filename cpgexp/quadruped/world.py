@@ -11,9 +11,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from cpgexp.quadruped.model import Observation, QuadrupedEngine
+from cpgexp.quadruped.model import Ground, Observation, QuadrupedEngine
 from cpgexp.quadruped.motor_map import MotorMap
-from cpgexp.schema import LEGS, QuadrupedConfig, ScenarioConfig, SimConfig
+from cpgexp.quadruped.perturbations import event_update, push_forces, timed_payload
+from cpgexp.quadruped.terrain import gravity, heightfield, start_clearance
+from cpgexp.schema import (LEGS, PerturbationConfig, QuadrupedConfig, ScenarioConfig, SimConfig,
+                           TerrainConfig)
 
 CYCLE_SAMPLES = 24  # poses along the gait cycle whose lowest foot sets the drop height
 CYCLE_AMPLITUDE = 0.9  # of the unit CPG circle: a little beyond the SO(2) limit cycle (0.88)
@@ -33,20 +36,38 @@ def engine_class(engine: str) -> type:
 
 
 def make_engine(robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig,
-                gui: bool = False) -> QuadrupedEngine:
-    """The engine world `sim.name` selects."""
-    return engine_class(sim.name)(robot, scenario, sim, gui=gui)
+                gui: bool = False, ground: Ground | None = None,
+                late_payload=None) -> QuadrupedEngine:
+    """The engine world `sim.name` selects (a non-flat ground or a timed payload only when
+    asked, so the plain S1-S4 worlds are built exactly as before)."""
+    extras = {}
+    if ground is not None:
+        extras["ground"] = ground
+    if late_payload is not None:
+        extras["late_payload"] = late_payload
+    return engine_class(sim.name)(robot, scenario, sim, gui=gui, **extras)
 
 
 class Quadruped:
     """reset(seed, pose) -> Observation, step(hip2_knee) -> Observation, close()."""
 
     def __init__(self, robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig,
-                 gui: bool = False) -> None:
+                 gui: bool = False, perturbation: PerturbationConfig | None = None,
+                 terrain: TerrainConfig | None = None, seed: int = 0) -> None:
         self.robot, self.sim = robot, sim
         self.motor_map = MotorMap(robot)
         self.locked_pose = self.motor_map(np.zeros((2, len(LEGS))))  # S3 holds the offsets
-        self.engine = make_engine(robot, scenario, sim, gui)
+        self.perturbation = perturbation or PerturbationConfig()
+        self.terrain = terrain or TerrainConfig()
+        ground = None
+        if self.terrain.name != "flat":
+            ground = Ground(gravity(self.terrain), heightfield(self.terrain, seed))
+        self._payload = timed_payload(self.perturbation)
+        self.engine = make_engine(robot, scenario, sim, gui, ground, self._payload)
+        self._event = event_update(self.perturbation, sim.control_hz)
+        updates = int(round(sim.duration_s * sim.control_hz)) + 1
+        self._pushes = push_forces(self.perturbation, updates, sim.control_hz,
+                                   np.random.default_rng([seed, 17]))
         self.standing_height = float("nan")
         self._updates: int | None = None
 
@@ -74,7 +95,7 @@ class Quadruped:
         reach = max(engine.foot_depth(p) for p in cycle)
         self.standing_height = engine.foot_depth(self.locked_pose)
         jitter = rng.uniform(0.0, sim.release_jitter_m) if sim.release_jitter_m > 0 else 0.0
-        height = reach + robot.release_height_m + jitter
+        height = reach + robot.release_height_m + jitter + start_clearance(self.terrain)
         engine.hold_in_air(height)
         engine.set_joint_positions(self.locked_pose if pose is None else pose)
         self._updates = 0
@@ -88,6 +109,14 @@ class Quadruped:
             raise RuntimeError("Quadruped.step before reset")
         if self._updates == self.sim.hold_updates:
             self.engine.release()
+        after = self._updates - self.sim.hold_updates  # updates since release (< 0: held)
+        if after == self._event:
+            if self.perturbation.name == "lock":
+                self.engine.lock_leg(LEGS.index(self.perturbation.leg))
+            elif self._payload is not None:
+                self.engine.attach_payload()
+        if self.perturbation.name == "push" and 0 <= after < len(self._pushes):
+            self.engine.set_push(self._pushes[after])
         self._updates += 1
         return self.engine.step(hip2_knee, self.locked_pose)
 

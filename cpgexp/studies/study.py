@@ -42,6 +42,12 @@ def check_trial_robot(config: dict, command: str) -> None:
                           f"robot={robot} learns with `cpgexp train robot={robot} learner=...`")
 
 
+def perturbed(config: dict) -> bool:
+    """A trial with a timed perturbation or non-flat terrain: its table has the recovery columns."""
+    return (config.get("perturbation", {}).get("name", "none") != "none"
+            or config.get("terrain", {}).get("name", "flat") != "flat")
+
+
 def run_spec(spec: dict) -> dict:
     """Worker entry point: one trial, one row (plus its swept parameter columns)."""
     from cpgexp.quadruped.trial import run_trial
@@ -64,7 +70,7 @@ def run_single(cfg: ExperimentConfig, out: Path | None, trace: bool = False,
         check_new_folder(folder)  # another process may have written it meanwhile
         (folder / "config.yaml").write_text(cfg.to_yaml())
         row, series = run_trial(cfg, commit=git_commit())
-        with TrialTable(folder / "trials.csv", columns_for()) as table:
+        with TrialTable(folder / "trials.csv", columns_for(robustness=perturbed(cfg.to_dict()))) as table:
             table.add(row)
         if trace and series is not None:
             series.save(folder / "trace.npz")
@@ -85,7 +91,7 @@ class Study:
 
     @property
     def columns(self) -> list[str]:
-        return columns_for(self.swept)
+        return columns_for(self.swept, any(perturbed(spec.config) for spec in self.specs))
 
     def pending(self) -> list[TrialSpec]:
         """The specs whose trial key has no complete row yet."""
@@ -191,7 +197,12 @@ def summarise(folder: Path, swept: list[str] | None = None) -> tuple[pd.DataFram
         return trials, []
     summary = summary_table(trials, swept)
     summary.to_csv(folder / "summary.csv", index=False)
-    return summary, draw_study(folder)
+    figures = draw_study(folder)
+    if (folder / STUDY_FILE).is_file() and read_study_file(folder)["command"] == "robustness":
+        from cpgexp.studies.robustness import write_robustness
+
+        figures += write_robustness(folder, trials, swept)
+    return summary, figures
 
 
 def report(folder: Path) -> tuple[pd.DataFrame, list[Path], list[str]]:

@@ -1,0 +1,4 @@
+# Owaki's Tegotae rule on the CPG phase. Schema: cpgexp.schema.TegotaeConfig.
+defaults:
+  - /schema/feedback/tegotae@_here_
+  - _self_

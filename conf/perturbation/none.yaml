@@ -1,0 +1,4 @@
+# No timed perturbation. Schema: cpgexp.schema.PerturbationConfig.
+defaults:
+  - /schema/perturbation/none@_here_
+  - _self_

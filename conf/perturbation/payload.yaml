@@ -1,0 +1,5 @@
+# A payload (S4's 0.6 kg) is welded onto the body at perturbation.t_s.
+defaults:
+  - /schema/perturbation/payload@_here_
+  - _self_
+name: payload

@@ -1,0 +1,5 @@
+# perturbation.leg's GRF sensor reads 0 (sensor_mode=zero) or sticks (stick) from t_s.
+defaults:
+  - /schema/perturbation/sensor@_here_
+  - _self_
+name: sensor
