@@ -229,6 +229,7 @@ def robustness_figures(table: pd.DataFrame, figures: Path, size_label: str) -> l
     figures.mkdir(exist_ok=True)
     timed = table["recovery_median_s"].notna().any()
     panels = (("success_rate", "success rate", "robustness_success.png"),
+              ("load_gait_rate", "upright with the target load gait", "robustness_load_gait.png"),
               ("recovery_median_s" if timed else "T_median_s",
                "median recovery time [s]" if timed else "median convergence time T [s]",
                "robustness_recovery.png"))
@@ -237,7 +238,7 @@ def robustness_figures(table: pd.DataFrame, figures: Path, size_label: str) -> l
         fig, ax = plt.subplots(figsize=(5, 3.5))
         for mechanism, g in table.groupby("feedback", sort=True):
             ax.plot(g["size"], g[column], marker="o", label=mechanism)
-        if column == "success_rate":
+        if column.endswith("_rate"):
             ax.axhline(0.8, color="grey", lw=0.8, ls="--")
             ax.set_ylim(-0.05, 1.05)
         ax.set_xlabel(size_label)

@@ -41,7 +41,7 @@ def test_a_quick_push_study_writes_margins_and_figures_and_resumes(tmp_path):
     assert all(r["fault_s"] == "1.0" and r["fell_after"] in ("True", "False") for r in rows)
     margins = list(csv.DictReader((out / "margins.csv").open()))
     assert {(m["feedback"], m["criterion"]) for m in margins} == {
-        (f, c) for f in ("pm", "pr") for c in ("success", "upright")}
+        (f, c) for f in ("pm", "pr") for c in ("success", "upright", "trot by load")}
     assert (out / "figures" / "robustness_success.png").is_file()
     assert (out / "figures" / "robustness_recovery.png").is_file()
     again = runner.invoke(app, ["robustness", "--resume", str(out), "--jobs", "1"])

@@ -6,7 +6,7 @@ the success rate (the row's `success`: a trot within the tolerance at the end, n
 moving forward) and the upright rate (not fallen and moving forward), recovery or
 convergence times, and each mechanism's robustness margin: the largest size up to which
 every tested size has ≥ 80 % success, with a percentile bootstrap CI over seeds
-(scipy.stats.bootstrap; the seeds are paired across sizes).
+(scipy.stats.bootstrap; the seeds are paired across sizes), under three criteria (outcomes).
 """
 
 from __future__ import annotations
@@ -48,17 +48,26 @@ def _truthy(values: pd.Series) -> pd.Series:
     return values.astype(str).str.lower() == "true"
 
 
-def per_size(trials: pd.DataFrame) -> pd.DataFrame:
+def outcomes(trials: pd.DataFrame, target: str = "trot") -> pd.DataFrame:
+    """The three per-trial criteria: `ok` (the row's success), `upright` (not fallen, moved
+    forward) and `load_gait` (upright and the foot-force waves form the target gait,
+    gait_load; immune to the CPG metric's orbit-centre guard and arccos bias)."""
+    upright = (trials["status"] == "ok") & (pd.to_numeric(trials["forward_m"], errors="coerce") > 0)
+    return trials.assign(ok=_truthy(trials["success"]), upright=upright,
+                         load_gait=upright & (trials["gait_load"] == target))
+
+
+def per_size(trials: pd.DataFrame, target: str = "trot") -> pd.DataFrame:
     """Per mechanism and size: n, success and upright rates, median recovery (timed faults)
     or convergence time, and the fall rate."""
-    t = trials.assign(ok=_truthy(trials["success"]),
-                      upright=(trials["status"] == "ok") & (pd.to_numeric(trials["forward_m"], errors="coerce") > 0))
+    t = outcomes(trials, target)
     rows = []
     for (mechanism, size), g in t.groupby(["feedback", "perturbation_size"], sort=True):
         recovery = pd.to_numeric(g.get("recovery_s", pd.Series(dtype=float)), errors="coerce")
         converged = g[_truthy(g["converged"])]["convergence_time_s"]
         rows.append({"feedback": mechanism, "size": size, "n": len(g),
                      "success_rate": g["ok"].mean(), "upright_rate": g["upright"].mean(),
+                     "load_gait_rate": g["load_gait"].mean(),
                      "fell_rate": (g["status"] == "fell").mean(),
                      "recovery_median_s": recovery.median() if recovery.notna().any() else np.nan,
                      "T_median_s": pd.to_numeric(converged).median() if len(converged) else np.nan,
@@ -99,22 +108,23 @@ def margin(trials: pd.DataFrame, column: str, seed: int = 0) -> dict:
             "seeds": len(matrix)}
 
 
-def margins(trials: pd.DataFrame) -> pd.DataFrame:
-    t = trials.assign(ok=_truthy(trials["success"]),
-                      upright=(trials["status"] == "ok") & (pd.to_numeric(trials["forward_m"], errors="coerce") > 0))
+def margins(trials: pd.DataFrame, target: str = "trot") -> pd.DataFrame:
+    t = outcomes(trials, target)
     rows = []
     for mechanism, g in t.groupby("feedback", sort=True):
-        for column, criterion in (("ok", "success"), ("upright", "upright")):
+        for column, criterion in (("ok", "success"), ("upright", "upright"),
+                                  ("load_gait", f"{target} by load")):
             rows.append({"feedback": mechanism, "criterion": criterion, **margin(g, column)})
     return pd.DataFrame(rows)
 
 
 def write_robustness(folder: Path, trials: pd.DataFrame, swept: list[str]) -> list[Path]:
     """robustness.csv, margins.csv and the two figures of a robustness study folder."""
-    from cpgexp.report import robustness_figures
+    from cpgexp.report import folder_metrics, robustness_figures
 
-    table = per_size(trials)
+    target = folder_metrics(folder).target_gait
+    table = per_size(trials, target)
     table.to_csv(folder / "robustness.csv", index=False)
-    margins(trials).to_csv(folder / "margins.csv", index=False)
+    margins(trials, target).to_csv(folder / "margins.csv", index=False)
     sizes = [k for k in swept if k != "feedback"]
     return robustness_figures(table, folder / "figures", ", ".join(sizes) or "size")
