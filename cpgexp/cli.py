@@ -274,6 +274,8 @@ def prc(overrides: Optional[list[str]] = OverridesArg,
     gain = getattr(cfg.feedback, "gain", None)
     if gain is None:
         fail(f"prc needs feedback=pm (got feedback={cfg.feedback.name})")
+    if cfg.cpg.name != "so2":
+        fail(f"prc draws the SO(2) network's response; valid: cpg=so2 (got cpg={cfg.cpg.name})")
     weights = so2_weights(cfg.cpg.mi, cfg.cpg.diagonal, cfg.cpg.base)
     curves = {f"F/mg = {load:g}": phase_response(weights, cfg.cpg.bias, gain, load)
               for load in (0.25, 0.5)}

@@ -18,6 +18,7 @@ runner = CliRunner()
     (["run", "feedback=tegotae", "robot.stance_phase_deg=null"], "feedback=tegotae"),
     (["robustness", "perturbation=lock"], "exactly one of"),
     (["robustness", "feedback=pm"], "exactly one of"),
+    (["prc", "cpg=hopf"], "cpg=hopf"),
 ])
 def test_bad_values_exit_2_with_one_line_and_no_folder(tmp_path, args, word):
     out = tmp_path / "never"
