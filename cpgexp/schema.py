@@ -130,11 +130,9 @@ class SO2Config:
 
 @dataclass
 class HopfConfig:
-    """A Hopf oscillator per leg, Euler-stepped once per control update:
-    z' = z + ((μ - |z|²) z / τ + i ω) z-step, with z = o2 + i o1, so o1 = A sin ψ, o2 = A cos ψ
-    as on the SO(2) limit cycle (the motor map and metrics work unchanged). A = `amplitude`
-    (0.88, the SO(2) cycle's), period in updates (51, the SO(2) default's), relaxation rate
-    towards the cycle per update."""
+    """Hopf oscillators (cpgexp.cpg.hopf) with the SO(2) output convention: o1 = A sin ψ,
+    o2 = A cos ψ on the cycle. amplitude A (0.88, the SO(2) cycle's), period in updates (51,
+    the default SO(2) period) and the radial relaxation rate per update."""
 
     name: str = "hopf"
     amplitude: float = 0.88

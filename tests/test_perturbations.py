@@ -23,7 +23,8 @@ def test_pushes_deliver_the_impulse_every_interval_with_seeded_signs():
     assert not forces[:, [0, 2]].any()
     again = push_forces(pert, 600, 60.0, np.random.default_rng(3))
     assert np.array_equal(forces, again)
-    assert len(set(np.sign(forces[pushes, 1]))) == 2 or True  # signs are drawn, not fixed
+    signs = [np.sign(push_forces(pert, 600, 60.0, np.random.default_rng(s))[60, 1]) for s in range(20)]
+    assert set(signs) == {-1.0, 1.0}  # each push's sign is drawn from the seed, not fixed
     longitudinal = push_forces(PerturbationConfig(name="push", impulse_ns=1.0, direction="longitudinal"),
                                2400, 60.0, np.random.default_rng(0))
     assert longitudinal[:, 0].any() and not longitudinal[:, 1].any()
