@@ -118,7 +118,7 @@ def test_a_lateral_push_moves_the_body_sideways(engine):
                           "perturbation.impulse_ns=1.0", "perturbation.interval_s=10"])
     before = slice(calm.release, calm.release + 59)
     assert np.array_equal(calm.base_position[before], pushed.base_position[before])
-    # 1 N·s on the robot's 2.3 kg: 0.4 m/s sideways, which the feet's friction stops within
+    # 1 N·s on the robot's 2.5 kg: 0.4 m/s sideways, which the feet's friction stops within
     # about a centimetre (measured: 1.2 cm PyBullet, 0.8 cm MuJoCo; 3 N·s tips it over)
     drift = np.abs(pushed.base_position[:, 1] - calm.base_position[:, 1]).max()
     assert drift > 0.005
