@@ -156,3 +156,15 @@ def test_the_floor_is_the_heightfield_in_each_engine(engine):
     rough, _ = trace_of([f"sim={engine}", "feedback=none", "terrain=rough",
                          "terrain.amplitude_m=0.02", "terrain.wavelength_m=0.5"])
     assert not np.allclose(rough.base_position[-1], flat.base_position[-1], atol=1e-3)
+
+
+@pytest.mark.parametrize("engine", ENGINES)
+def test_pushes_and_rough_ground_are_a_function_of_the_seed(engine):
+    overrides = [f"sim={engine}", "perturbation=push", "perturbation.t_s=0.5",
+                 "perturbation.interval_s=0.5", "perturbation.impulse_ns=0.5", "terrain=rough",
+                 "terrain.amplitude_m=0.01"]
+    first, _ = trace_of(overrides + ["seed=4"])
+    again, _ = trace_of(overrides + ["seed=4"])
+    other, _ = trace_of(overrides + ["seed=5"])
+    assert np.array_equal(first.base_position, again.base_position)
+    assert not np.array_equal(first.base_position, other.base_position)
