@@ -6,7 +6,10 @@ raw: physics steps per second of the default quadruped standing with its motors 
 pose and nothing else (the engine's limit; MuJoCo steps them in one mj_step call). trial: a full default trial, as simulated
 seconds per wall second and as physics steps per second over raw. scale: trials per minute
 with 1 and with 2 local workers. memory: the largest worker's peak RSS, and the RSS growth
-of one worker over many consecutive trials.
+of one worker over many consecutive trials. env: a 200-step random-action rollout of the
+Gymnasium environment QuadrupedCPG-v0 (reset, with its hold, included) against the CLI's
+trial loop over the same hold and updates. video: a --quick trial recorded at 640x480,
+30 fps, against the same trial unrecorded (PyBullet only, with the [video] extra; else nan).
 """
 
 from __future__ import annotations
@@ -56,6 +59,70 @@ def raw_steps_per_s(cfg: ExperimentConfig, steps: int = 2400) -> float:
         return steps / (time.perf_counter() - began)
     finally:
         world.close()
+
+
+def env_and_trial_s(overrides: list[str], steps: int = 200,
+                    repeats: int = 3) -> tuple[float, float, float]:
+    """Best wall times of reset + `steps` steps of QuadrupedCPG-v0 with random actions and
+    with zero actions, and of simulate() over the same hold and `steps` updates; each builds
+    its world. Zero actions make the very physics of the trial loop, so that ratio is the
+    environment's own overhead; random actions thrash the feet and cost the engine more."""
+    import gymnasium as gym
+    import numpy as np
+
+    import cpgexp.envs  # noqa: F401  (registers the ids)
+    from cpgexp.quadruped.trial import simulate
+
+    cfg = compose(overrides + [f"sim.duration_s={steps / compose(overrides).sim.control_hz}"])
+    env = gym.make("cpgexp/QuadrupedCPG-v0", overrides=overrides)
+    env.action_space.seed(0)
+    zero = np.zeros(env.action_space.shape, dtype=np.float32)
+    times: dict[str, list[float]] = {"random": [], "zero": [], "trial": []}
+
+    def rollout(random: bool) -> None:
+        env.reset(seed=0)
+        for _ in range(steps):
+            env.step(env.action_space.sample() if random else zero)
+
+    try:
+        for _ in range(repeats):  # interleaved, so a busy core slows all alike
+            for name, run in (("random", lambda: rollout(True)), ("zero", lambda: rollout(False)),
+                              ("trial", lambda: simulate(cfg))):
+                began = time.perf_counter()
+                run()
+                times[name].append(time.perf_counter() - began)
+    finally:
+        env.close()
+    return min(times["random"]), min(times["zero"]), min(times["trial"])
+
+
+def video_and_trial_s(overrides: list[str]) -> tuple[float, float]:
+    """Wall time of a --quick trial recorded at 640x480, 30 fps, and of the same unrecorded."""
+    import tempfile
+
+    from cpgexp.quadruped.trial import simulate
+    from cpgexp.studies.grid import QUICK
+    from cpgexp.video import TrialRecorder, VideoError, check_video
+
+    cfg = compose(QUICK + overrides)
+    if cfg.sim.name != "pybullet":  # only the PyBullet worlds have a camera
+        return float("nan"), float("nan")
+    with tempfile.TemporaryDirectory() as folder:
+        path = Path(folder) / "bench.mp4"
+        try:
+            check_video(path, 30.0)
+        except VideoError:
+            return float("nan"), float("nan")
+        began = time.perf_counter()
+        simulate(cfg)
+        plain = time.perf_counter() - began
+        began = time.perf_counter()
+        recorder = TrialRecorder(path, cfg.sim.control_hz)
+        try:
+            simulate(cfg, on_update=recorder)
+        finally:
+            recorder.close()
+        return time.perf_counter() - began, plain
 
 
 def _specs(cfg: ExperimentConfig, count: int) -> list[dict]:
@@ -114,11 +181,29 @@ def run_bench(overrides: list[str], trials: int = 6, memory_trials: int = 200,
         "solver_iterations": cfg.sim.solver_iterations, "raw_steps_per_s": raw_steps_per_s(cfg)})
     each("one full trial", lambda e, cfg: _one_trial(cfg, figures[e]["raw_steps_per_s"]))
     each(f"{trials} trials on 1 worker", lambda e, cfg: {
-        "trials_per_min_1_worker": _trials_per_min(_specs(cfg, trials), 1)[0]})
+        "trials_per_min_1_worker": _trials_per_min(_specs(cfg, trials), 1)})
     each(f"{2 * trials} trials on 2 workers", lambda e, cfg: _two_workers(cfg, trials, figures[e]))
     each(f"memory over {memory_trials} consecutive short trials in one worker",
          lambda e, cfg: _memory(overrides + [f"sim={e}"], cfg, memory_trials))
+    # last: these load the EGL plugin into this process, and the memory stage forks its
+    # workers from it (their peak RSS would count the plugin)
+    each("Gymnasium rollout against the trial loop",
+         lambda e, cfg: _env_figures(overrides + [f"sim={e}"]))
+    each("video recording against the same trial",
+         lambda e, cfg: _video_figures(overrides + [f"sim={e}"]))
     return figures
+
+
+def _env_figures(overrides: list[str]) -> dict[str, float]:
+    random_s, zero_s, loop_s = env_and_trial_s(overrides)
+    return {"env_random_200_s": random_s, "env_zero_action_200_s": zero_s,
+            "trial_loop_200_s": loop_s, "env_random_speed_over_trial_loop": loop_s / random_s,
+            "env_zero_action_speed_over_trial_loop": loop_s / zero_s}
+
+
+def _video_figures(overrides: list[str]) -> dict[str, float]:
+    video_s, plain_s = video_and_trial_s(overrides)
+    return {"video_trial_s": video_s, "video_over_trial": video_s / plain_s}
 
 
 def _one_trial(cfg: ExperimentConfig, raw: float) -> dict[str, float]:
@@ -134,7 +219,7 @@ def _one_trial(cfg: ExperimentConfig, raw: float) -> dict[str, float]:
 
 
 def _two_workers(cfg: ExperimentConfig, trials: int, so_far: dict[str, float]) -> dict[str, float]:
-    per_min = _trials_per_min(_specs(cfg, 2 * trials), 2)[0]
+    per_min = _trials_per_min(_specs(cfg, 2 * trials), 2)
     return {"trials_per_min_2_workers": per_min,
             "speedup_2_workers": per_min / so_far["trials_per_min_1_worker"],
             "paper_studies_min_2_workers": PAPER_STUDY_TRIALS / per_min}

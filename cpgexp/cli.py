@@ -14,6 +14,7 @@ from typing import Iterator, Optional
 
 import typer
 from rich.console import Console
+from rich.markup import escape
 from rich.table import Table
 
 from cpgexp.config import ConfigError, ExperimentConfig, compose
@@ -22,6 +23,7 @@ from cpgexp.studies.grid import QUICK
 from cpgexp.studies.study import (Study, check_robot_files, check_trial_robot, check_workers,
                                   open_study, resume_study, run_single, summarise)
 from cpgexp.studies.study import report as report_study
+from cpgexp.studies.train import open_training, report_training, run_training
 
 app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
                   help="Reproducible CPG + sensory-feedback locomotion experiments in PyBullet.")
@@ -36,7 +38,7 @@ OverridesArg = typer.Argument(None, help="Hydra overrides, e.g. feedback=pr seed
 
 def fail(message: str) -> None:
     """One clear line on stderr and exit code 2: the contract for every bad input."""
-    errors.print(f"[bold red]error:[/] {message}", highlight=False, soft_wrap=True)
+    errors.print(f"[bold red]error:[/] {escape(message)}", highlight=False, soft_wrap=True)
     raise typer.Exit(2)
 
 
@@ -108,23 +110,84 @@ def run(
     quick: bool = typer.Option(False, "--quick", help="a 5 s trial after a short hold (smoke runs)"),
     config: Optional[Path] = typer.Option(None, "--config",
                                           help="re-run a saved config.yaml exactly (no overrides)"),
+    video: Optional[Path] = typer.Option(None, "--video",
+                                         help="also record the trial: out.mp4 or out.gif "
+                                              "(needs the extra cpgexp[video])"),
+    video_size: str = typer.Option("640x480", "--video-size", help="frame WIDTHxHEIGHT"),
+    video_fps: float = typer.Option(30.0, "--video-fps", help="frames per simulated second"),
+    video_from: float = typer.Option(0.0, "--video-from",
+                                     help="start recording this many simulated s into the trial "
+                                          "(the hold included)"),
+    overlay: bool = typer.Option(True, "--overlay/--no-overlay",
+                                 help="the gait-diagram strip over the video's bottom"),
 ) -> None:
     """Run one trial, print its metrics and write trials.csv + config.yaml."""
     overrides = list(overrides or [])
     if quick:
         overrides = QUICK + overrides
+    size = check_video_options(video, video_size, video_fps)
     cfg = load_saved_config(config, overrides) if config is not None else load_config(overrides)
     if gui and cfg.sim.name != "pybullet":
         fail(f"--gui: sim={cfg.sim.name} has no window; valid with --gui: sim=pybullet")
+    if video is not None and cfg.sim.name != "pybullet":
+        fail(f"--video: sim={cfg.sim.name} has no camera yet; valid with --video: sim=pybullet")
     with refusals():
         check_trial_robot(cfg.to_dict(), "run")
-        with console.status(f"trial {cfg.key()}: {cfg.feedback.name}, {cfg.scenario.name}, "
-                            f"seed {cfg.seed}, {cfg.sim.duration_s:g} s"):
-            row, folder = run_single(cfg, out, trace=trace, gui=gui)
+        if video is None:
+            with console.status(f"trial {cfg.key()}: {cfg.feedback.name}, {cfg.scenario.name}, "
+                                f"seed {cfg.seed}, {cfg.sim.duration_s:g} s"):
+                row, folder = run_single(cfg, out, trace=trace, gui=gui)
+        else:
+            row, folder = record_trial(cfg, out, trace, gui, video, size, video_fps, overlay,
+                                       video_from)
     console.print(metrics_table(row, f"{cfg.feedback.name} · {cfg.scenario.name} · seed {cfg.seed}"))
     console.print(f"results: {folder}")
+    if video is not None:
+        console.print(f"video: {video}")
     if row["status"] == "error":
         raise typer.Exit(1)
+
+
+def check_video_options(video: Path | None, size: str, fps: float) -> tuple[int, int]:
+    """The frame size, once the file name, the fps and the [video] extra are checked."""
+    from cpgexp.video import VideoError, check_video, parse_size
+
+    try:
+        frame = parse_size(size)
+        if video is not None:
+            check_video(video, fps)
+    except VideoError as exc:
+        fail(str(exc))
+    return frame
+
+
+def record_trial(cfg: ExperimentConfig, out: Path | None, trace: bool, gui: bool, video: Path,
+                 size: tuple[int, int], fps: float, overlay: bool,
+                 start_s: float) -> tuple[dict, Path]:
+    """run_single with a recorder on every update, under a progress bar of frames."""
+    from rich.progress import (BarColumn, MofNCompleteColumn, Progress, TextColumn,
+                               TimeElapsedColumn, TimeRemainingColumn)
+
+    from cpgexp.video import TrialRecorder, frame_count
+
+    sim = cfg.sim
+    updates = sim.hold_updates + int(round(sim.duration_s * sim.control_hz))
+    start = int(round(start_s * sim.control_hz))
+    if not 0 <= start < updates:
+        fail(f"--video-from {start_s:g}: valid: [0, {updates / sim.control_hz:g}) s, "
+             "the trial's length with its hold")
+    total = frame_count(updates - start, sim.control_hz, fps)
+    progress = Progress(TextColumn(f"[bold]{video.name}"), BarColumn(), MofNCompleteColumn(),
+                        TimeElapsedColumn(), TextColumn("ETA"), TimeRemainingColumn(),
+                        console=console)
+    with progress:
+        task = progress.add_task("frames", total=total)
+        recorder = TrialRecorder(video, sim.control_hz, fps, size, overlay,
+                                 on_frame=lambda: progress.advance(task), start_update=start)
+        try:
+            return run_single(cfg, out, trace=trace, gui=gui, on_update=recorder)
+        finally:
+            recorder.close()
 
 
 @app.command("show-config")
@@ -228,9 +291,11 @@ def compare_pm_pr(overrides: Optional[list[str]] = OverridesArg, trials: Optiona
                   out: Optional[Path] = OutOpt, resume: Optional[Path] = ResumeOpt,
                   quick: bool = QuickOpt) -> None:
     """The paper's study: PM (γ=0.36) vs PR (F_t=0.64) in S1-S4 (Fig. 7-11)."""
-    grid = ["feedback=pm,pr", "scenario=normal,noise,damage,load"]
-    run_study("compare-pm-pr", grid + list(overrides or []), trials, jobs, executor, out, resume,
-              quick)
+    run_study("compare-pm-pr", ["study=pm_vs_pr"] + list(overrides or []), trials, jobs, executor,
+              out, resume, quick)
+
+
+ClaimsOpt = typer.Option(None, "--claims", help="a claims file instead of conf/paper/<paper>.yaml")
 
 
 @app.command()
@@ -254,11 +319,113 @@ def robustness(overrides: Optional[list[str]] = OverridesArg, trials: Optional[i
 
 
 @app.command()
-def report(folder: Path = typer.Argument(..., help="a results folder of sweep/compare-pm-pr")) -> None:
-    """Redraw summary.csv and every figure of a results folder from its CSVs alone."""
+def report(folder: Path = typer.Argument(..., help="a results folder of sweep/compare-pm-pr/"
+                                         "reproduce/train, or a folder of train runs (one per "
+                                         "learner seed)"),
+           claims: Optional[Path] = ClaimsOpt) -> None:
+    """Redraw summary.csv and every figure of a results folder from its CSVs alone; on a
+    reproduction folder, re-judge the claims (from the claims file as it is now) into report.md."""
+    from cpgexp.reproduce import REPRODUCE_FILE, report_reproduction
+
     with refusals():
-        summary, figures, swept = report_study(folder)
-    print_summary(summary, figures, swept, folder)
+        if (folder / REPRODUCE_FILE).is_file():
+            path, results = report_reproduction(folder, claims)
+            print_verdicts(results, path)
+            return
+        if claims is not None:
+            fail(f"--claims applies to a reproduction folder; {folder} has no {REPRODUCE_FILE}")
+        figures = report_training(folder)
+        if figures is None:
+            summary, figures, swept = report_study(folder)
+            print_summary(summary, figures, swept, folder)
+            return
+    console.print(f"figures: {', '.join(str(p) for p in figures)}")
+
+
+def print_verdicts(results: list, path: Path) -> None:
+    """The claims table as the terminal shows it (report.md has the full one)."""
+    colours = {"reproduced": "green", "contradicted": "red", "untestable": "yellow"}
+    table = Table(title=f"claims ({len(results)})", header_style="bold")
+    for column in ("id", "ours", "statistic", "verdict"):
+        table.add_column(column, overflow="fold")
+    for r in results:
+        table.add_row(r.claim.id, r.ours, r.statistic, f"[{colours[r.verdict]}]{r.verdict}[/]")
+    console.print(table)
+    counts = {v: sum(r.verdict == v for r in results) for v in colours}
+    console.print(", ".join(f"{n} {v}" for v, n in counts.items()) + f"  report: {path}")
+
+
+@app.command()
+def reproduce(paper: str = typer.Argument(..., help="pm-pr | looper | biped"),
+              overrides: Optional[list[str]] = OverridesArg,
+              trials: Optional[int] = TrialsOpt, jobs: Optional[int] = JobsOpt,
+              executor: str = ExecutorOpt, out: Optional[Path] = OutOpt,
+              resume: Optional[Path] = ResumeOpt, quick: bool = QuickOpt,
+              claims: Optional[Path] = ClaimsOpt) -> None:
+    """A paper's whole evaluation into one folder (one subfolder per study or learner seed)
+    and report.md setting the paper's claims (conf/paper/) beside ours. The overrides apply
+    to every study inside; `--resume DIR` runs only what is missing."""
+    from cpgexp.reproduce import open_reproduction, resume_reproduction, write_report
+
+    with refusals():
+        jobs = check_workers(jobs, executor)
+        if resume is not None:
+            if overrides or trials is not None or quick:
+                fail(f"--resume {resume} continues the reproduction as it was started; drop "
+                     "the overrides, --trials and --quick")
+            repro = resume_reproduction(resume, claims)
+        else:
+            repro = open_reproduction(paper, list(overrides or []), trials, out, quick, claims)
+    if resume is not None and repro.paper != paper:
+        repro.close()
+        fail(f"--resume {resume} is a reproduction of {repro.paper}, not {paper}")
+    try:
+        total = sum(r.total for r in repro.runs)
+        pending = sum(r.pending for r in repro.runs)
+        console.print(f"reproduce {repro.paper}: {len(repro.runs)} runs, {total} units "
+                      f"({total - pending} already done), {jobs} {executor} worker(s) -> {repro.folder}")
+        import shlex
+
+        options = [*(["--quick"] if quick else []), *(["--trials", str(trials)] if trials else []),
+                   "--jobs", str(jobs), "--executor", executor,
+                   *(["--out", str(out)] if out else []), *(["--resume", str(resume)] if resume else []),
+                   *(["--claims", str(claims)] if claims else [])]
+        command = shlex.join(["cpgexp", "reproduce", paper, *options, *(overrides or [])])
+        _reproduce_with_progress(repro, jobs, executor, command)
+    finally:
+        repro.close()
+    with refusals():
+        path, results = write_report(repro.folder, claims)
+    print_verdicts(results, path)
+
+
+def _reproduce_with_progress(repro, jobs: int, executor: str, command: str) -> None:
+    """One progress line per study (or seed) and one overall line with the ETA."""
+    from rich.progress import (BarColumn, MofNCompleteColumn, Progress, TextColumn,
+                               TimeElapsedColumn, TimeRemainingColumn)
+
+    progress = Progress(TextColumn("[bold]{task.description:<14}"), BarColumn(), MofNCompleteColumn(),
+                        TextColumn("success {task.fields[rate]}"), TimeElapsedColumn(),
+                        TextColumn("ETA"), TimeRemainingColumn(), console=console)
+    counts: dict[str, list[int]] = {}
+    with progress:
+        tasks = {r.name: progress.add_task(r.name, total=r.total, completed=r.done, rate="—")
+                 for r in repro.runs}
+        overall = progress.add_task("overall", total=sum(r.pending for r in repro.runs), rate="—")
+        try:
+            for name, row in repro.run(jobs, executor, command):
+                seen = counts.setdefault(name, [0, 0])
+                seen[0] += bool(row.get("success"))
+                seen[1] += 1
+                progress.update(tasks[name], advance=1, rate=f"{seen[0]}/{seen[1]}")
+                progress.update(overall, advance=1,
+                                rate=f"{sum(c[0] for c in counts.values())}/"
+                                     f"{sum(c[1] for c in counts.values())}")
+        except KeyboardInterrupt:
+            progress.stop()
+            errors.print(f"interrupted: every finished row is saved; continue with "
+                         f"`cpgexp reproduce {repro.paper} --resume {repro.folder}`")
+            raise typer.Exit(130)
 
 
 @app.command()
@@ -324,47 +491,29 @@ def bench(overrides: Optional[list[str]] = OverridesArg, out: Optional[Path] = O
     console.print(f"results: {path}")
 
 
-LEARNERS = {  # learner -> (module, the robot it learns on)
-    "cpg_actor_critic": ("cpgexp.looper.cpg_actor_critic", "looper"),
-    "nnrl": ("cpgexp.biped3.nnrl", "biped3"),
-}
-
-
 @app.command()
 def train(overrides: Optional[list[str]] = OverridesArg, out: Optional[Path] = OutOpt,
-          quick: bool = typer.Option(False, "--quick", help="a few short episodes (smoke runs)")
+          quick: bool = typer.Option(False, "--quick",
+                                     help="the learner's quick_overrides: a short run that still learns")
           ) -> None:
     """Learning: `robot=looper learner=cpg_actor_critic` or `robot=biped3 learner=nnrl`."""
-    import importlib
-
-    cfg = load_config(overrides)
-    if cfg.learner.name not in LEARNERS:
-        fail(f"learner={cfg.learner.name!r} cannot train; valid: {', '.join(LEARNERS)}")
-    module_name, robot = LEARNERS[cfg.learner.name]
-    if cfg.robot.name != robot:
-        fail(f"learner={cfg.learner.name} trains robot={robot}, not robot={cfg.robot.name}")
-    try:
-        folder = new_run_dir("train", out, cfg.key())
-    except ResultsError as exc:
-        fail(str(exc))
-    (folder / "config.yaml").write_text(cfg.to_yaml())
-    module = importlib.import_module(module_name)
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
+    with refusals():
+        cfg, module, folder = open_training(list(overrides or []), quick, out)
     progress = Progress(TextColumn(f"[bold]{cfg.learner.name}"), BarColumn(), MofNCompleteColumn(),
                         TextColumn("{task.fields[last]}"), TimeRemainingColumn(), console=console)
-    total = getattr(cfg.learner, "quick_iterations" if quick else "iterations", None) or \
-        getattr(cfg.learner, "quick_episodes" if quick else "episodes", None)
     with progress:
-        task = progress.add_task("train", total=total, last="")
+        task = progress.add_task("train", total=cfg.learner.episodes, last="")
 
-        def on_step(index: int, row: dict) -> None:
-            shown = ", ".join(f"{k}={v:.3g}" for k, v in row.items()
-                              if isinstance(v, float) and k in ("mean_reward", "return",
-                                                                "distance_m", "steps_walked"))
-            progress.update(task, completed=index + 1, last=shown)
+        def on_row(table: str, row: dict) -> None:
+            if table == "learning_curve":
+                shown = ", ".join(f"{k}={row[k]:.3g}" for k in ("mean_reward", "return",
+                                                               "distance_m", "steps_walked")
+                                  if k in row)
+                progress.update(task, completed=row["episode"], last=shown)
 
-        summary = module.train(cfg.robot, cfg.learner, cfg.seed, folder, quick, on_step)
+        summary, figures = run_training(cfg, module, folder, on_row)
     table = Table(title=f"train {cfg.learner.name} on {cfg.robot.name}", header_style="bold")
     table.add_column("result")
     table.add_column("value", justify="right")
@@ -372,7 +521,7 @@ def train(overrides: Optional[list[str]] = OverridesArg, out: Optional[Path] = O
         if isinstance(value, (int, float, str, bool)):
             table.add_row(key, _fmt(value))
     console.print(table)
-    console.print(f"results: {folder}")
+    console.print(f"results: {folder}  (figures: {', '.join(p.name for p in figures)})")
 
 
 def main() -> None:

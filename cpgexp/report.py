@@ -223,6 +223,339 @@ def phase_response_figure(curves: dict[str, tuple[np.ndarray, np.ndarray]], titl
     return path
 
 
+# --------------------------------------------------------------------------- paper figures
+def _gait_trials(rows: pd.DataFrame) -> tuple[pd.DataFrame, str]:
+    """The trials that formed a gait (as the paper plotted), or every upright trial when none
+    did, so a figure still shows what happened; the second value says which."""
+    from cpgexp.claims import truthy
+
+    if "success" not in rows:
+        return rows, "all runs"
+    good = rows[truthy(rows["success"])]
+    if len(good):
+        return good, "successful trials"
+    upright = rows[rows["status"] == "ok"] if "status" in rows else rows
+    return upright, "no trial succeeded: all upright trials"
+
+
+def _paper_sweep(spec: dict, table: pd.DataFrame, path: Path) -> Path:
+    """Fig. 4/5: success rate and mean ± std T of successful trials against the swept
+    value, the paper's success ranges shaded and its stated points marked."""
+    from cpgexp.claims import truthy
+
+    x = spec["x"]
+    data = table.assign(_x=pd.to_numeric(table[x], errors="coerce"))
+    fig, ax = plt.subplots(figsize=(7, 4))
+    twin = ax.twinx()
+    for i, shade in enumerate(spec.get("shade", [])):
+        low, high = shade["range"]
+        ax.axvspan(low, high, color=f"C{i + 2}", alpha=0.15 if i == 0 else 0.08,
+                   label=shade.get("label"))
+    groups = data.groupby("_x", sort=True)
+    rate = groups["success"].apply(lambda s: 100 * truthy(s).mean())
+    good = data[truthy(data["success"])]
+    times = pd.to_numeric(good[spec.get("metric", "convergence_time_s")], errors="coerce")
+    stats = times.groupby(good["_x"]).agg(["mean", "std", "count"])
+    twin.plot(rate.index, rate.values, "s--", color="tab:blue", label="ours: success rate")
+    ax.errorbar(stats.index, stats["mean"], yerr=stats["std"].fillna(0), fmt="o",
+                color="tab:green", capsize=3, label="ours: T of successful trials")
+    for point in spec.get("points", []):
+        ax.plot(point["x"], point["y"], "*", color="red", markersize=12, label=point.get("label"))
+    ax.set_xlabel(x)
+    ax.set_ylabel("convergence time T [s]")
+    twin.set_ylabel("success rate [%]")
+    twin.set_ylim(-5, 105)
+    n = int(groups.size().max()) if len(data) else 0
+    ax.set_title(f"{spec.get('title', x)} ({n} trials per point)", fontsize=10)
+    handles = ax.get_legend_handles_labels()
+    more = twin.get_legend_handles_labels()
+    ax.legend(handles[0] + more[0], handles[1] + more[1], fontsize=7, loc="upper right")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
+
+
+# --------------------------------------------------------------------------- learners
+def _learner_kind(curve: pd.DataFrame) -> str:
+    """Which learner logged this curve: the biped's has steps, the looper's has θ."""
+    return "nnrl" if "steps_walked" in curve.columns else "cpg_actor_critic"
+
+
+def _save(fig: plt.Figure, path: Path) -> Path:
+    """Lay out, write at the learner figures' resolution, and free the figure."""
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
+
+
+def _ordered(values: pd.Series, order: list | None) -> list:
+    present = list(dict.fromkeys(values.astype(str)))
+    return [o for o in (order or []) if o in present] + sorted(set(present) - set(order or []))
+
+
+def _paper_box(spec: dict, table: pd.DataFrame, results: list, paper_values: dict,
+               path: Path) -> Path:
+    """Fig. 7-9: one box per (group, hue) over the successful trials; the bounds the paper's
+    text states (its `value` claims) drawn as triangles pointing to the claimed side, its
+    medians (paper_values) as red diamonds."""
+    metric, by, hue = spec["metric"], spec["by"], spec.get("hue")
+    rows, which = _gait_trials(table)
+    groups = _ordered(table[by], spec.get("order"))
+    hues = _ordered(table[hue], None) if hue else [None]
+    width = len(hues) + 1
+    fig, ax = plt.subplots(figsize=(max(6, 1.6 * len(groups) * len(hues)), 4))
+    medians = paper_values.get(spec["name"], {})
+    for i, group in enumerate(groups):
+        for j, h in enumerate(hues):
+            pos = width * i + j
+            part = rows[rows[by].astype(str) == group]
+            if h is not None:
+                part = part[part[hue].astype(str) == h]
+            values = pd.to_numeric(part[metric], errors="coerce").dropna()
+            if len(values):
+                box = ax.boxplot(values, positions=[pos], widths=0.7, patch_artist=True)
+                box["boxes"][0].set_facecolor(f"C{j}")
+            ax.text(pos, 0.01, f"n={len(values)}", transform=ax.get_xaxis_transform(),
+                    ha="center", fontsize=7)
+            paper = (medians.get(h, {}) if h is not None else medians).get(group)
+            if paper is not None:
+                ax.plot(pos, paper, "D", color="red", markersize=7)
+            for result in results:
+                c = result.claim
+                if (c.test == "value" and c.table == spec["table"] and c.metric == metric
+                        and str(c.select.get(by)) == group
+                        and (h is None or str(c.select.get(hue)) == h)):
+                    for bound, marker in ((c.low, "^"), (c.high, "v")):
+                        if bound is not None and c.stat in ("mean", "median"):
+                            ax.plot(pos, bound, marker, color="red", markersize=8,
+                                    markerfacecolor="none")
+    ax.set_xticks([width * i + (len(hues) - 1) / 2 for i in range(len(groups))], groups)
+    labels = ", ".join(f"C{j}: {h}" for j, h in enumerate(hues) if h is not None)
+    ax.set_title(f"{spec.get('title', metric)} — {which}\n"
+                 f"colours {labels}; red: the paper (△ mean above, ▽ mean below, ◆ median)",
+                 fontsize=9)
+    ax.set_ylabel(metric)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
+
+
+def _paper_legs(spec: dict, table: pd.DataFrame, path: Path) -> Path:
+    """Fig. 10-11: per group, the distribution over trials of each leg's mean GRF."""
+    from cpgexp.claims import select
+
+    rows, which = _gait_trials(select(table, spec.get("select", {})))
+    groups = _ordered(table[spec["by"]], spec.get("order"))
+    columns = spec["columns"]
+    fig, axes = plt.subplots(1, len(groups), figsize=(2.6 * len(groups), 3.2), sharey=True,
+                             squeeze=False)
+    for ax, group in zip(axes[0], groups):
+        part = rows[rows[spec["by"]].astype(str) == group]
+        data = [pd.to_numeric(part[c], errors="coerce").dropna() for c in columns]
+        ax.boxplot(data, tick_labels=[c.split("_")[-1] for c in columns])
+        ax.set_title(f"{group} (n={len(part)})", fontsize=9)
+    fig.suptitle(f"{spec.get('title', '')} — {which}", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
+
+
+def _paper_curve(spec: dict, table: pd.DataFrame, path: Path) -> Path:
+    """A learning curve per learner seed (thin) and their mean (thick)."""
+    x, y = spec["x"], spec["y"]
+    fig, ax = plt.subplots(figsize=(6.5, 3.6))
+    for run, part in table.groupby("run", sort=True):
+        ax.plot(part[x], pd.to_numeric(part[y], errors="coerce"), linewidth=0.8, alpha=0.6,
+                label=run)
+    mean = table.assign(_y=pd.to_numeric(table[y], errors="coerce")).groupby(x)["_y"].mean()
+    ax.plot(mean.index, mean.values, color="black", linewidth=2, label="mean over seeds")
+    window = spec.get("smooth")
+    if window:
+        ax.plot(mean.index, mean.rolling(int(window), center=True, min_periods=1).mean(),
+                color="red", linewidth=1.2, label=f"moving average ({window})")
+    ax.set_xlabel(x)
+    ax.set_ylabel(y)
+    ax.set_title(spec.get("title", y), fontsize=10)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
+
+
+def paper_figures(figures: list[dict], tables: dict[str, pd.DataFrame], results: list,
+                  paper_values: dict, out_dir: Path) -> list[tuple[dict, Path]]:
+    """Every figure a claims file asks for, from the tables alone (a missing table or column
+    skips its figure)."""
+    out_dir.mkdir(parents=True, exist_ok=True)
+    drawn = []
+    for spec in figures:
+        table = tables.get(spec["table"], pd.DataFrame())
+        path = out_dir / f"{spec['name']}.png"
+        try:
+            if table.empty:
+                continue
+            if spec["kind"] == "sweep":
+                drawn.append((spec, _paper_sweep(spec, table, path)))
+            elif spec["kind"] == "box":
+                drawn.append((spec, _paper_box(spec, table, results, paper_values, path)))
+            elif spec["kind"] == "legs":
+                drawn.append((spec, _paper_legs(spec, table, path)))
+            elif spec["kind"] == "curve":
+                drawn.append((spec, _paper_curve(spec, table, path)))
+        except KeyError:
+            plt.close("all")
+    return drawn
+
+
+def _trailing(values: pd.Series, window: int = 5) -> pd.Series:
+    return values.rolling(window, min_periods=1).mean()
+
+
+def draw_learner(folder: Path) -> list[Path]:
+    """Every figure of one `cpgexp train` folder, from its CSVs (and config.yaml for the biped's
+    geometry)."""
+    folder = Path(folder)
+    figures = folder / "figures"
+    figures.mkdir(exist_ok=True)
+    curve = pd.read_csv(folder / "learning_curve.csv")
+    if _learner_kind(curve) == "nnrl":
+        return _draw_biped(folder, curve, figures)
+    return _draw_looper(folder, curve, figures)
+
+
+def _draw_looper(folder: Path, curve: pd.DataFrame, figures: Path) -> list[Path]:
+    """Fig. 3 style learning curve (raw, trailing 5, centred 30 as the paper's) and Fig. 4 style x1."""
+    fig, ax = plt.subplots(figsize=(6, 4))
+    ax.plot(curve["episode"], curve["mean_reward"], ".", color="0.6", label="episode (raw)")
+    ax.plot(curve["episode"], _trailing(curve["mean_reward"]), color="C1",
+            label="trailing 5-episode mean (plateau read-off)")
+    ax.plot(curve["episode"], curve["mean_reward"].rolling(30, center=True, min_periods=1).mean(),
+            color="C0", label="centred 30-episode mean (the paper's line)")
+    ax.set_xlabel("learning episode")
+    ax.set_ylabel("average reward (m/s)")
+    ax.legend(fontsize=8)
+    drawn = [_save(fig, figures / "learning_curve.png")]
+    trace = pd.read_csv(folder / "evaluation_x1.csv")
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for (phase, seed), group in trace.groupby(["phase", "seed"]):
+        label = f"{phase} learning" if seed == trace["seed"].min() else None
+        ax.plot(group["time_s"], group["x1_m"], color="C3" if phase == "before" else "C0",
+                alpha=0.8, label=label)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("x1, centre link (m)")
+    ax.legend()
+    return drawn + [_save(fig, figures / "x1_before_after.png")]
+
+
+def _draw_biped(folder: Path, curve: pd.DataFrame, figures: Path) -> list[Path]:
+    """Fig. 4 style learning curve, Fig. 5 style torso portrait, stick figures after training."""
+    from cpgexp.biped3.analytic import points
+    from cpgexp.biped3.world import biped_params
+    from cpgexp.schema import Biped3Config
+
+    fig, ax = plt.subplots(figsize=(6, 3.5))
+    ax.plot(curve["episode"], curve["discounted_return"], label="discounted return")
+    ax.plot(curve["episode"], curve["return"], alpha=0.6, label="return")
+    ax.set_xlabel("episode")
+    ax.set_ylabel("reward")
+    ax2 = ax.twinx()
+    ax2.plot(curve["episode"], curve["steps_walked"], color="grey", lw=0.8, ls=":")
+    ax2.set_ylabel("steps walked", color="grey")
+    ax.legend(loc="lower right")
+    _save(fig, figures / "learning_curve.png")
+
+    traj = pd.read_csv(folder / "trajectory.csv")
+    fig, ax = plt.subplots(figsize=(5, 4))
+    for (phase, model), g in traj.groupby(["phase", "model"]):
+        ax.plot(g["theta3"], g["dtheta3"], lw=0.8, alpha=1.0 if phase == "after" else 0.4,
+                label=f"{phase}, {model}")
+    ax.set_xlabel("torso angle θ3 [rad]")
+    ax.set_ylabel("torso rate θ̇3 [rad/s]")
+    ax.legend(fontsize=8)
+    _save(fig, figures / "torso_portrait.png")
+
+    saved = OmegaConf.load(folder / "config.yaml") if (folder / "config.yaml").is_file() else None
+    robot = Biped3Config(**OmegaConf.to_container(saved.robot)) if saved else Biped3Config()
+    walk = traj[traj["phase"] == "after"]
+    walk = walk[walk["model"] == walk["model"].iloc[0]] if len(walk) else walk
+    fig, ax = plt.subplots(figsize=(10, 2.8))
+    for i in range(0, len(walk), 20):
+        row = walk.iloc[i]
+        th = row[["theta1", "theta2", "theta3"]].to_numpy(dtype=float)
+        pts = points(biped_params(robot), th, foot=np.array([row["stance_foot_x"], 0.0]))
+        for a, b, color in (("stance_foot", "hip", "C0"), ("hip", "swing_foot", "C1"),
+                            ("hip", "torso", "k")):
+            ax.plot([pts[a][0], pts[b][0]], [pts[a][1], pts[b][1]], color=color, lw=0.8)
+    ax.axhline(0.0, color="grey", lw=0.5)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m]")
+    ax.set_title("after training (stance leg blue, swing leg orange, torso black)")
+    _save(fig, figures / "stick_figures.png")
+    return [figures / n for n in ("learning_curve.png", "torso_portrait.png", "stick_figures.png")]
+
+
+def learner_seed_table(folder: Path) -> pd.DataFrame:
+    """One row per `cpgexp train` subfolder: its summary.json's scalar numbers, plus the
+    largest |θ| learned (looper)."""
+    import json
+
+    rows = []
+    for run in sorted(p.parent for p in Path(folder).glob("*/summary.json")):
+        summary = json.loads((run / "summary.json").read_text())
+        row = {"run": run.name, **{k: v for k, v in summary.items()
+                                   if isinstance(v, (int, float, str, bool)) or v is None}}
+        if "theta_learned" in summary:
+            row["max_abs_theta"] = max(abs(t) for t in summary["theta_learned"])
+            row["theta_learned"] = " ".join(f"{t:.3g}" for t in summary["theta_learned"])
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def draw_learner_seeds(folder: Path, out: Path | None = None) -> list[Path]:
+    """Learning curves over the learner seeds of a folder of `cpgexp train` runs (one
+    subfolder each): every seed's raw curve, their median, and the weight-change norms.
+    Also writes seeds_summary.csv (learner_seed_table) next to them."""
+    folder = Path(folder)
+    table = learner_seed_table(folder)
+    if len(table):
+        table.to_csv(folder / "seeds_summary.csv", index=False)
+    out = Path(out) if out is not None else folder / "figures"
+    out.mkdir(parents=True, exist_ok=True)
+    runs = sorted(p.parent for p in folder.glob("*/learning_curve.csv"))
+    curves = {run.name: pd.read_csv(run / "learning_curve.csv") for run in runs}
+    kinds = {name: _learner_kind(c) for name, c in curves.items()}
+    if len(set(kinds.values())) > 1:
+        raise ValueError(f"{folder} mixes runs of different learners ({kinds}); "
+                         "valid: a folder of runs of one learner")
+    kind = next(iter(kinds.values()))
+    panels = ([("steps_walked", "steps walked"), ("rms_torso_rad", "rms torso angle θ3 [rad]"),
+               ("actor_dw", "‖Δw‖ actor"), ("critic_dw", "‖Δw‖ critic")] if kind == "nnrl" else
+              [("mean_reward", "average reward (m/s)"), ("distance_m", "distance per episode (m)"),
+               ("theta_dw", "‖Δθ‖ per episode")])
+    fig, axes = plt.subplots(len(panels), 1, figsize=(6.4, 2.3 * len(panels)), sharex=True)
+    for ax, (column, label) in zip(axes, panels):
+        stacked = pd.concat([c.set_index("episode")[column] for c in curves.values()], axis=1)
+        for i, (name, c) in enumerate(curves.items()):
+            ax.plot(c["episode"], c[column], lw=0.7, alpha=0.5, color=f"C{i}", label=name)
+        ax.plot(stacked.index, stacked.median(axis=1), color="k", lw=1.4, label="median")
+        if column.endswith("_dw"):
+            ax.set_yscale("log")
+        ax.set_ylabel(label, fontsize=8)
+    axes[0].legend(fontsize=6, ncol=3)
+    axes[-1].set_xlabel("episode")
+    axes[0].set_title(f"{folder.name}: {len(curves)} learner seeds (raw curves)")
+    fig.tight_layout()
+    path = out / f"{folder.name}_curves.png"
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return [path]
+
+
 def robustness_figures(table: pd.DataFrame, figures: Path, size_label: str) -> list[Path]:
     """Success (and upright) rate and recovery time against perturbation size, one line per
     mechanism (cpgexp.studies.robustness.per_size)."""

@@ -174,9 +174,12 @@ class MujocoQuadrupedWorld:
     """The QuadrupedWorld contract (cpgexp.engines.pybullet) on MuJoCo."""
 
     def __init__(self, robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig,
-                 gui: bool = False, ground: Ground | None = None, late_payload=None) -> None:
+                 gui: bool = False, render: bool = False, ground: Ground | None = None,
+                 late_payload=None) -> None:
         if gui:
             raise ValueError("sim=mujoco has no --gui window; use sim=pybullet for it")
+        if render:
+            raise ValueError("sim=mujoco has no camera yet; record or render with sim=pybullet")
         self.robot_cfg, self.scenario, self.sim = robot, scenario, sim
         self.model = build_model(robot, scenario, sim, ground, late_payload)
         self.data = mujoco.MjData(self.model)
@@ -287,6 +290,7 @@ class MujocoQuadrupedWorld:
             grf=grf,
             joint_torque=d.efc_force[self._servos].copy(),  # servo rows come first
             joint_velocity=d.qvel[self._dof].copy(),
+            joint_position=d.qpos[self._qpos].copy(),
             base_position=d.qpos[0:3].copy(),
             base_rpy=rpy_from_quat(d.qpos[3:7]),
         )

@@ -36,23 +36,25 @@ def engine_class(engine: str) -> type:
 
 
 def make_engine(robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig,
-                gui: bool = False, ground: Ground | None = None,
+                gui: bool = False, render: bool = False, ground: Ground | None = None,
                 late_payload=None) -> QuadrupedEngine:
-    """The engine world `sim.name` selects (a non-flat ground or a timed payload only when
-    asked, so the plain S1-S4 worlds are built exactly as before)."""
+    """The engine world `sim.name` selects; render=True prepares it for camera images (a
+    non-flat ground or a timed payload only when asked, so the plain S1-S4 worlds are built
+    exactly as before)."""
     extras = {}
     if ground is not None:
         extras["ground"] = ground
     if late_payload is not None:
         extras["late_payload"] = late_payload
-    return engine_class(sim.name)(robot, scenario, sim, gui=gui, **extras)
+    return engine_class(sim.name)(robot, scenario, sim, gui=gui, render=render, **extras)
 
 
 class Quadruped:
     """reset(seed, pose) -> Observation, step(hip2_knee) -> Observation, close()."""
 
     def __init__(self, robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig,
-                 gui: bool = False, perturbation: PerturbationConfig | None = None,
+                 gui: bool = False, render: bool = False,
+                 perturbation: PerturbationConfig | None = None,
                  terrain: TerrainConfig | None = None, seed: int = 0) -> None:
         self.robot, self.sim = robot, sim
         self.motor_map = MotorMap(robot)
@@ -63,7 +65,7 @@ class Quadruped:
         if self.terrain.name != "flat":
             ground = Ground(gravity(self.terrain), heightfield(self.terrain, seed))
         self._payload = timed_payload(self.perturbation)
-        self.engine = make_engine(robot, scenario, sim, gui, ground, self._payload)
+        self.engine = make_engine(robot, scenario, sim, gui, render, ground, self._payload)
         self._event = event_update(self.perturbation, sim.control_hz)
         updates = int(round(sim.duration_s * sim.control_hz)) + 1
         self._pushes = push_forces(self.perturbation, updates, sim.control_hz,
@@ -97,11 +99,14 @@ class Quadruped:
         jitter = rng.uniform(0.0, sim.release_jitter_m) if sim.release_jitter_m > 0 else 0.0
         height = reach + robot.release_height_m + jitter + start_clearance(self.terrain)
         engine.hold_in_air(height)
-        engine.set_joint_positions(self.locked_pose if pose is None else pose)
+        start = self.locked_pose if pose is None else np.asarray(pose)
+        engine.set_joint_positions(start)
         self._updates = 0
+        joints = np.column_stack([np.full(len(LEGS), robot.hip1_rad), start.T]).ravel()
         return Observation(grf=np.zeros(len(LEGS)), joint_torque=np.zeros(3 * len(LEGS)),
                            joint_velocity=np.zeros(3 * len(LEGS)),
-                           base_position=np.array([0.0, 0.0, height]), base_rpy=np.zeros(3))
+                           base_position=np.array([0.0, 0.0, height]), base_rpy=np.zeros(3),
+                           joint_position=joints)
 
     def step(self, hip2_knee: np.ndarray) -> Observation:
         """One control update with these joint targets (S3's locked joints keep theirs)."""
@@ -119,6 +124,10 @@ class Quadruped:
             self.engine.set_push(self._pushes[after])
         self._updates += 1
         return self.engine.step(hip2_knee, self.locked_pose)
+
+    def render(self, width: int, height: int) -> np.ndarray:
+        """An RGB image (height, width, 3) of the robot from a camera following its body."""
+        return self.engine.render(width, height)
 
     def close(self) -> None:
         self.engine.close()

@@ -10,7 +10,7 @@ import hashlib
 import os
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Iterator
+from typing import Callable, Iterator
 
 import pandas as pd
 from omegaconf import OmegaConf
@@ -19,7 +19,7 @@ from cpgexp.config import ConfigError, ExperimentConfig, from_dict
 from cpgexp.executors import EXECUTORS, run_local, run_submitit
 from cpgexp.resources import resolve_path
 from cpgexp.results import (FolderLock, ResultsError, TrialTable, check_new_folder, columns_for,
-                            complete_trial_keys, git_commit, new_run_dir)
+                            complete_trial_keys, git_commit, new_run_dir, read_folder_file)
 from cpgexp.studies.grid import QUICK, TrialSpec, build_specs, expand_preset, trial_key
 from cpgexp.studies.summary import summary_table
 
@@ -59,8 +59,9 @@ def run_spec(spec: dict) -> dict:
 
 
 def run_single(cfg: ExperimentConfig, out: Path | None, trace: bool = False,
-               gui: bool = False) -> tuple[dict, Path]:
-    """One trial in its own folder: config.yaml, trials.csv (+ trace.npz)."""
+               gui: bool = False, on_update: Callable | None = None) -> tuple[dict, Path]:
+    """One trial in its own folder: config.yaml, trials.csv (+ trace.npz); `on_update` sees
+    every control update (quadruped.trial.simulate)."""
     from cpgexp.quadruped.trial import run_trial
 
     check_trial_robot(cfg.to_dict(), "run")
@@ -69,7 +70,7 @@ def run_single(cfg: ExperimentConfig, out: Path | None, trace: bool = False,
     with FolderLock(folder):
         check_new_folder(folder)  # another process may have written it meanwhile
         (folder / "config.yaml").write_text(cfg.to_yaml())
-        row, series = run_trial(cfg, commit=git_commit())
+        row, series = run_trial(cfg, gui=gui, commit=git_commit(), on_update=on_update)
         with TrialTable(folder / "trials.csv", columns_for(robustness=perturbed(cfg.to_dict()))) as table:
             table.add(row)
         if trace and series is not None:
@@ -123,7 +124,7 @@ def check_workers(jobs: int | None, executor: str) -> int:
     return jobs
 
 
-def _plan(command: str, overrides: list[str], trials: int) -> tuple[list[TrialSpec], list[str]]:
+def plan_specs(command: str, overrides: list[str], trials: int) -> tuple[list[TrialSpec], list[str]]:
     """Every trial of a study, validated (configs, robot, files); nothing is written."""
     specs, swept = build_specs(overrides, trials, command, git_commit())
     for spec in specs:
@@ -140,7 +141,7 @@ def open_study(command: str, overrides: list[str], trials: int | None, out: Path
     trials = trials if trials is not None else (preset_trials or 15)
     if quick:
         overrides = QUICK + overrides
-    specs, swept = _plan(command, overrides, trials)
+    specs, swept = plan_specs(command, overrides, trials)
     tag = hashlib.sha1(repr((overrides, trials)).encode()).hexdigest()[:8]
     folder = new_run_dir(command, out, tag)
     lock = FolderLock(folder)
@@ -157,16 +158,11 @@ def open_study(command: str, overrides: list[str], trials: int | None, out: Path
 
 def read_study_file(folder: Path) -> dict:
     """study.yaml of a folder, checked; ResultsError if the folder is not a study."""
-    saved = folder / STUDY_FILE
-    if not saved.is_file():
-        raise ResultsError(f"{folder}: no {STUDY_FILE} there (not a cpgexp study folder)")
-    try:
-        meta = OmegaConf.to_container(OmegaConf.load(saved))
-        command, overrides, trials = meta["command"], list(meta["overrides"]), int(meta["trials"])
-    except Exception as exc:  # not YAML, not a mapping, a key missing or of the wrong type
-        raise ResultsError(f"{saved}: not a cpgexp study file ({' '.join(str(exc).split())})") from None
-    return {"command": command, "overrides": overrides, "trials": trials,
-            "swept": list(meta.get("swept", []))}
+    def parse(meta: dict) -> dict:
+        return {"command": meta["command"], "overrides": list(meta["overrides"]),
+                "trials": int(meta["trials"]), "swept": list(meta.get("swept", []))}
+
+    return read_folder_file(folder, STUDY_FILE, "study", parse)
 
 
 def resume_study(folder: Path) -> Study:
@@ -175,7 +171,7 @@ def resume_study(folder: Path) -> Study:
         meta = read_study_file(folder)
     except ResultsError as exc:
         raise ResultsError(f"--resume {exc}") from None
-    specs, swept = _plan(meta["command"], meta["overrides"], meta["trials"])
+    specs, swept = plan_specs(meta["command"], meta["overrides"], meta["trials"])
     lock = FolderLock(folder)
     study = Study(meta["command"], folder, meta["overrides"], meta["trials"], swept, specs, lock)
     try:
@@ -208,7 +204,8 @@ def summarise(folder: Path, swept: list[str] | None = None) -> tuple[pd.DataFram
 def report(folder: Path) -> tuple[pd.DataFrame, list[Path], list[str]]:
     """Redraw a finished (or interrupted) study's summary and figures; locked while drawn."""
     if not (folder / "trials.csv").is_file():
-        raise ResultsError(f"{folder}: no trials.csv there (not a cpgexp results folder)")
+        raise ResultsError(f"{folder}: no trials.csv or learning_curve.csv there "
+                           "(not a cpgexp results folder)")
     swept = read_study_file(folder)["swept"] if (folder / STUDY_FILE).is_file() else []
     with FolderLock(folder):
         summary, figures = summarise(folder, swept)
