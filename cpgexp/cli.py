@@ -199,7 +199,7 @@ def show_config(overrides: Optional[list[str]] = OverridesArg) -> None:
 
 
 def run_study(command: str, overrides: list[str], trials: int | None, jobs: int | None,
-              executor: str, out: Path | None, resume: Path | None, quick: bool) -> None:
+              executor: str, out: Path | None, resume: Path | None, quick: bool) -> Path:
     """Open (or resume) a study, run its missing trials under a progress bar, summarise."""
     with refusals():
         jobs = check_workers(jobs, executor)
@@ -215,6 +215,7 @@ def run_study(command: str, overrides: list[str], trials: int | None, jobs: int 
     finally:
         study.close()
     print_summary(summary, figures, study.swept, study.folder)
+    return study.folder
 
 
 def _run_with_progress(study: Study, todo: list, jobs: int, executor: str) -> None:
@@ -295,6 +296,26 @@ def compare_pm_pr(overrides: Optional[list[str]] = OverridesArg, trials: Optiona
 
 
 ClaimsOpt = typer.Option(None, "--claims", help="a claims file instead of conf/paper/<paper>.yaml")
+
+
+@app.command()
+def robustness(overrides: Optional[list[str]] = OverridesArg, trials: Optional[int] = TrialsOpt,
+               jobs: Optional[int] = JobsOpt, executor: str = ExecutorOpt,
+               out: Optional[Path] = OutOpt, resume: Optional[Path] = ResumeOpt,
+               quick: bool = QuickOpt) -> None:
+    """One perturbation's size (push, payload, slope, rough, steps) x none/PM/PR/Tegotae, 10
+    seeds: success and recovery against size, and each mechanism's margin with a bootstrap CI."""
+    import pandas as pd
+
+    from cpgexp.studies.robustness import robustness_grid
+
+    grid = list(overrides or [])
+    if resume is None:
+        with refusals():
+            grid = robustness_grid(grid)
+    folder = run_study("robustness", grid, trials or 10, jobs, executor, out, resume, quick)
+    if (folder / "margins.csv").is_file():
+        console.print(pd.read_csv(folder / "margins.csv").to_string(index=False))
 
 
 @app.command()
@@ -420,6 +441,8 @@ def prc(overrides: Optional[list[str]] = OverridesArg,
     gain = getattr(cfg.feedback, "gain", None)
     if gain is None:
         fail(f"prc needs feedback=pm (got feedback={cfg.feedback.name})")
+    if cfg.cpg.name != "so2":
+        fail(f"prc draws the SO(2) network's response; valid: cpg=so2 (got cpg={cfg.cpg.name})")
     weights = so2_weights(cfg.cpg.mi, cfg.cpg.diagonal, cfg.cpg.base)
     curves = {f"F/mg = {load:g}": phase_response(weights, cfg.cpg.bias, gain, load)
               for load in (0.25, 0.5)}

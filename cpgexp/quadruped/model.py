@@ -22,6 +22,15 @@ class Observation:
     joint_position: np.ndarray  # (12,) rad, leg-major like the torques
 
 
+@dataclass(frozen=True)
+class Ground:
+    """A non-flat ground (cpgexp.quadruped.terrain): gravity (3,) m/s² and a heightfield or
+    None for the plane."""
+
+    gravity: np.ndarray
+    heightfield: object | None
+
+
 class QuadrupedEngine(Protocol):
     """What an engine's quadruped world offers (engines.pybullet.QuadrupedWorld and its
     MuJoCo twin); quadruped.world.Quadruped builds the episode protocol from these."""
@@ -40,5 +49,12 @@ class QuadrupedEngine(Protocol):
     def foot_depth(self, hip2_knee: np.ndarray) -> float: ...
 
     def render(self, width: int, height: int) -> np.ndarray: ...
+
+    # timed perturbations (cpgexp.quadruped.perturbations)
+    def lock_leg(self, leg: int) -> None: ...
+
+    def attach_payload(self) -> None: ...
+
+    def set_push(self, force: np.ndarray) -> None: ...
 
     def close(self) -> None: ...
