@@ -223,7 +223,7 @@ def engine_tables(folders: dict[str, str]) -> tuple[str, str]:
     (2) per scenario and metric, PM vs PR on each engine (success counts with Fisher's
     exact p; medians with Mann-Whitney p) and
     whether the PyBullet finding (direction, significance at 0.05) holds on MuJoCo.
-    COT and speed over upright trials, T and φs over converged ones (DESIGN.md §5)."""
+    COT and speed over upright trials, T and φs over converged ones (docs/metrics.md)."""
     from scipy.stats import fisher_exact, mannwhitneyu
 
     data = {engine: _trials(folder) for engine, folder in folders.items()}
