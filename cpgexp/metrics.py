@@ -21,6 +21,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.signal import savgol_filter
 
+from cpgexp.cpg import period_from_zero_crossings
+
 PROFILES = ("authors", "raw", "printed")
 CONVERGENCE_METHODS = ("std", "distance")
 
@@ -230,6 +232,14 @@ class LoadPhases:
     phases: tuple[float, ...]  # lag of each leg's GRF fundamental behind RF's, cycles in [0, 1)
     coherence: float  # mean share of each leg's GRF variance at the fundamental
     gait: str  # nearest reference gait within the tolerance per leg, else "none"
+
+
+def cpg_period(outputs: np.ndarray) -> float:
+    """Mean period, in samples, of the CPGs' o1 over the whole span (T, 2, K); NaN if none
+    oscillates. The load phases are taken at this period."""
+    periods = [period_from_zero_crossings(outputs[:, 0, k], settle=0.0)[0]
+               for k in range(outputs.shape[2])]
+    return float(np.nanmean(periods)) if np.isfinite(periods).any() else float("nan")
 
 
 def load_phases(grf: np.ndarray, period_samples: float, tolerance: float = 0.1) -> LoadPhases:

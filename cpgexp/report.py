@@ -151,8 +151,7 @@ def trace_figure(trace_path: Path, path: Path, stance_fraction: float = 0.1,
     RF on a circle of one cycle (a trot puts RH and LF opposite RF, LH on it).
     Stance: force above `stance_fraction` of the trial's 95th-percentile force, so the
     diagram needs no robot constants."""
-    from cpgexp.cpg import period_from_zero_crossings
-    from cpgexp.metrics import load_phases, phase_differences, phase_std_sum
+    from cpgexp.metrics import cpg_period, load_phases, phase_differences, phase_std_sum
 
     metrics = folder_metrics(Path(trace_path).parent)
     load_last_s = metrics.load_last_s if load_last_s is None else load_last_s
@@ -165,9 +164,7 @@ def trace_figure(trace_path: Path, path: Path, stance_fraction: float = 0.1,
     phi_std = phase_std_sum(phi, metrics.window, metrics.profile)
     legs = [str(leg) for leg in data["legs"]]
     recent = max(2, int(round(load_last_s * rate)))
-    period = np.nanmean([period_from_zero_crossings(outputs[-recent:, 0, k], settle=0.0)[0]
-                         for k in range(len(legs))])
-    load = load_phases(force[-recent:], period)
+    load = load_phases(force[-recent:], cpg_period(outputs[-recent:]))
     threshold = stance_fraction * np.percentile(force, 95)
     fig = plt.figure(figsize=(10, 5))
     grid = fig.add_gridspec(2, 2, width_ratios=[4, 1], height_ratios=[1, 2])

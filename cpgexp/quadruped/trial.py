@@ -20,9 +20,8 @@ from cpgexp.feedback import Feedback, NoFeedback
 from cpgexp.feedback.phase_modulation import PhaseModulation
 from cpgexp.feedback.phase_reset import PhaseReset
 from cpgexp.feedback.tegotae import Tegotae
-from cpgexp.cpg import period_from_zero_crossings
-from cpgexp.metrics import (cost_of_transport, gait_metrics, load_phases, mechanical_power,
-                            phase_differences, phase_std_sum, recovery_time)
+from cpgexp.metrics import (cost_of_transport, cpg_period, gait_metrics, load_phases,
+                            mechanical_power, phase_differences, phase_std_sum, recovery_time)
 from cpgexp.quadruped.model import Observation
 from cpgexp.quadruped.perturbations import SensorFault, event_update
 from cpgexp.quadruped.sensors import GrfSensor
@@ -189,10 +188,8 @@ def recovery(cfg: ExperimentConfig, trace: Trace, facts: dict) -> dict:
     back = recovery_time(phi_std, event, m.threshold, int(round(RECOVERY_HOLD_S * rate)))
     end = min(len(position) - 1, event + int(round(RECOVERY_WINDOW_S * rate)))
     tail = slice(min(event + int(round(GAIT_AFTER_SKIP_S * rate)), len(outputs) - 2), None)
-    periods = [period_from_zero_crossings(outputs[tail, 0, k], settle=0.0)[0]
-               for k in range(outputs.shape[2])]
-    period = float(np.nanmean(periods)) if np.isfinite(periods).any() else float("nan")
-    load = load_phases(trace.contact_force[trace.release:][tail], period, m.load_tolerance_cycles)
+    load = load_phases(trace.contact_force[trace.release:][tail], cpg_period(outputs[tail]),
+                       m.load_tolerance_cycles)
     return {"fault_s": event / rate,
             "recovery_s": back / rate if back is not None else float("nan"),
             "recovered": back is not None,
@@ -226,9 +223,7 @@ def evaluate(cfg: ExperimentConfig, trace: Trace, facts: dict) -> dict:
     success = (gait.converged and gait.convergence_time_s < m.success_time_s
                and gait.target_distance <= m.success_tolerance_rad and not fell and forward_m > 0)
     recent = max(2, int(round(m.load_last_s * trace.rate_hz)))
-    periods = [period_from_zero_crossings(outputs[-recent:, 0, k], settle=0.0)[0]
-               for k in range(outputs.shape[2])]
-    period = float(np.nanmean(periods)) if np.isfinite(periods).any() else float("nan")
+    period = cpg_period(outputs[-recent:])
     load = load_phases(force[-recent:], period, m.load_tolerance_cycles)
     return {
         "status": "fell" if fell else "ok",
