@@ -2,14 +2,18 @@
 
 Every figure is measured for each engine (sim=pybullet, sim=mujoco) in the same run, so
 the two are compared under the same machine load.
-raw: physics steps per second of the default quadruped standing with its motors holding a
-pose and nothing else (the engine's limit; MuJoCo steps them in one mj_step call). trial: a full default trial, as simulated
-seconds per wall second and as physics steps per second over raw. scale: trials per minute
-with 1 and with 2 local workers. memory: the largest worker's peak RSS, and the RSS growth
-of one worker over many consecutive trials. env: a 200-step random-action rollout of the
-Gymnasium environment QuadrupedCPG-v0 (reset, with its hold, included) against the CLI's
-trial loop over the same hold and updates. video: a --quick trial recorded at 640x480,
-30 fps, against the same trial unrecorded (PyBullet only, with the [video] extra; else nan).
+- raw: physics steps per second of the default quadruped standing with its motors holding
+  a pose and nothing else (the engine's limit; MuJoCo steps them in one mj_step call).
+- trial: a full default trial, as simulated seconds per wall second and as physics steps
+  per second over raw.
+- scale: trials per minute with 1 and with 2 local workers.
+- memory: the largest worker's peak RSS, and the RSS growth of one worker over many
+  consecutive trials.
+- env: a 200-step random-action rollout of the Gymnasium environment QuadrupedCPG-v0
+  (reset, with its hold, included) against the CLI's trial loop over the same hold and
+  updates.
+- video: a --quick trial recorded at 640x480, 30 fps, against the same trial unrecorded
+  (PyBullet only, with the [video] extra; else nan).
 """
 
 from __future__ import annotations

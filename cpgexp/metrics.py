@@ -103,7 +103,10 @@ def convergence_index(signal: np.ndarray, threshold: float = 0.7, strict: bool =
     `strict=False` is eq. 15 read as signal(n-1) ≥ threshold > signal(n).
     """
     before, now = signal[:-1], signal[1:]
-    crossed = (before > threshold) & (now <= threshold) if strict else (before >= threshold) & (now < threshold)
+    if strict:
+        crossed = (before > threshold) & (now <= threshold)
+    else:
+        crossed = (before >= threshold) & (now < threshold)
     hits = np.flatnonzero(crossed)
     return int(hits[0] + 1) if hits.size else None
 

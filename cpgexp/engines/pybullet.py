@@ -5,7 +5,9 @@ chatter silenced) and closed; the looper and biped worlds use it too.
 
 QuadrupedWorld is the engine side of the quadruped (cpgexp.quadruped.world.Quadruped puts the
 World contract over it): hold_in_air, release, set_joint_positions, step, foot_depth, close,
-robot_mass and total_mass, the interface a MuJoCo quadruped world offers as well. One control update = `physics_substeps` physics steps. Per update the world returns what a
+robot_mass and total_mass, the interface a MuJoCo quadruped world offers as well.
+
+One control update = `physics_substeps` physics steps. Per update the world returns what a
 real robot's sensors would give: the GRF of each foot (normal contact force with the
 ground; averaged over every substep, or sampled at the update's last substep like a force
 sensor read at the control rate, which is enough once the foot pads are compliant and the
