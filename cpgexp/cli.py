@@ -250,12 +250,14 @@ def print_summary(summary, figures: list[Path], swept: list[str], folder: Path) 
     headers = {"feedback": "fb", "feedback_param": "γ|F_t", "scenario": "scenario", "n": "n",
                "success_rate": "success", "n_converged": "conv", "T_median": "T med [s]",
                "phase_deviation_median": "φs med", "cot_mean": "COT", "speed_mean": "m/s",
-               "target_distance_mean": "Δtrot"}
+               "target_distance_mean": "Δtrot", "n_sustained": "sust", "n_distinct_T": "T≠",
+               "forward_cv": "fwd CV"}
     headers.update({key: key.split(".")[-1] for key in swept if key not in headers})
     swept = [k for k in swept if k not in ("feedback.gain", "feedback.threshold")]  # = γ|F_t
     shown = [c for c in ["feedback", "feedback_param", "scenario", *swept, "n", "success_rate",
-                         "n_converged", "T_median", "phase_deviation_median", "cot_mean",
-                         "speed_mean", "target_distance_mean"] if c in summary.columns]
+                         "n_sustained", "n_converged", "T_median", "n_distinct_T", "forward_cv",
+                         "phase_deviation_median", "cot_mean", "speed_mean",
+                         "target_distance_mean"] if c in summary.columns]
     shown = list(dict.fromkeys(shown))
     for column in shown:
         table.add_column(headers[column], justify="right")

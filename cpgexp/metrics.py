@@ -10,8 +10,10 @@ Three metric profiles (docs/metrics.md):
 - `raw`: the same windowed standard deviation without smoothing, from the release, as eq.
   12-15 read literally;
 - `printed`: `raw` with eq. 13's printed (1/N)·sqrt(Σ...), which never reaches 0.7.
-Convergence by `std` (eq. 15, the authors' method 1) or by `distance` (their method 2: the
-smoothed distance of φ to the target gait first falling to 1.4 rad).
+T by both of the authors' methods, each in its own column: `std` (eq. 15, their method 1) and
+`distance` (their method 2, the default of their figure code: the smoothed distance of φ to
+the target gait first falling to 1.4 rad); `metrics.convergence` selects the one behind
+`converged`, `convergence_time_s`, φ^s and success.
 """
 
 from __future__ import annotations
@@ -162,23 +164,43 @@ def nearest_gait(mean_phi: np.ndarray, tolerance: float = 0.6) -> tuple[str, flo
 
 @dataclass(frozen=True)
 class GaitMetrics:
-    converged: bool
-    convergence_time_s: float  # from the analysis start (touch moment or release)
-    phase_deviation: float
+    converged: bool  # by the selected method
+    convergence_time_s: float  # by the selected method, from the analysis start
+    convergence_time_std_s: float  # method 1 (eq. 15, the φ^std crossing), always computed
+    convergence_time_distance_s: float  # method 2 (the smoothed distance), always computed
+    phase_deviation: float  # from the selected method's T on
     phi_mean_last: tuple[float, float, float]
     target_distance: float
     gait: str
     start: int  # analysis start, samples after release (the touch moment under `authors`)
-    convergence_index: int | None  # samples after `start`
+    convergence_index: int | None  # samples after `start`, selected method
     orbit_offset_max: float
-    why_not: str  # why a trial did not converge: "", "no touch", "orbit off centre", ...
+    why_not: str  # why the selected method found no T: "", "no touch", "orbit off centre", ...
+
+
+def crossings(phi: np.ndarray, phi_std: np.ndarray, goal: np.ndarray, authors: bool,
+              threshold: float = 0.7, distance_threshold: float = 1.4
+              ) -> dict[str, tuple[int | None, str]]:
+    """Both of the authors' convergence methods on the analysed φ (T, K-1): per method, the
+    crossing index (or None) and why there is none ("" when there is one)."""
+    if phi_std.max() > STALL_GUARD or not authors:
+        std = convergence_index(phi_std, threshold, strict=authors)
+        std_why = "" if std is not None else "no crossing"
+    else:
+        std, std_why = None, "phase std never above the stall guard"
+    distance = np.linalg.norm(phi - goal, axis=1)
+    by_distance = convergence_index(smooth(distance) if authors else distance,
+                                    distance_threshold, strict=authors)
+    return {"std": (std, std_why),
+            "distance": (by_distance, "" if by_distance is not None else "no crossing")}
 
 
 def gait_metrics(outputs: np.ndarray, grf: np.ndarray, rate_hz: float, body_weight_n: float, *,
-                 profile: str = "authors", convergence: str = "std", target: str = "trot",
+                 profile: str = "authors", convergence: str = "distance", target: str = "trot",
                  window: int = 51, threshold: float = 0.7, distance_threshold: float = 1.4,
                  last_s: float = 5.0, tolerance: float = 1.4) -> GaitMetrics:
-    """All phase metrics of one trial from its post-release CPG outputs (T, 2, K) and GRF (T, K)."""
+    """All phase metrics of one trial from its post-release CPG outputs (T, 2, K) and GRF
+    (T, K); T by both methods, `convergence` selecting the one behind converged, T and φ^s."""
     phi_all = phase_differences(outputs)
     tail = max(1, int(round(last_s * rate_hz)))
     mean_last = phi_all[-tail:].mean(axis=0)
@@ -187,32 +209,30 @@ def gait_metrics(outputs: np.ndarray, grf: np.ndarray, rate_hz: float, body_weig
     gait, _ = nearest_gait(mean_last, tolerance)
 
     authors = profile == "authors"
-    start, why_not, offset = 0, "", float("nan")
+    start, guard, offset = 0, "", float("nan")
     if authors:
         touch = touch_index(grf, body_weight_n)
         start = touch if touch is not None else len(phi_all)
-        why_not = "" if touch is not None else "no touch"
+        guard = "" if touch is not None else "no touch"
         offsets = orbit_offsets(outputs[start:])
         offset = float(np.nanmax(offsets)) if np.isfinite(offsets).any() else float("nan")
         if offset >= GUARD_OFFSET:
-            why_not = "orbit off centre"
+            guard = "orbit off centre"
     phi = phi_all[start:]
     phi_std = phase_std_sum(phi, window, profile) if len(phi) else np.zeros(0)
-    index = None
-    if not why_not and len(phi):
-        if convergence == "distance":
-            distance = np.linalg.norm(phi - goal, axis=1)
-            index = convergence_index(smooth(distance) if authors else distance,
-                                      distance_threshold, strict=authors)
-        elif not authors or phi_std.max() > STALL_GUARD:
-            index = convergence_index(phi_std, threshold, strict=authors)
-        else:
-            why_not = "phase std never above the stall guard"
-        if index is None and not why_not:
-            why_not = "no crossing"
+    found = {method: (None, guard) for method in CONVERGENCE_METHODS}
+    if not guard and len(phi):
+        found = crossings(phi, phi_std, goal, authors, threshold, distance_threshold)
+
+    def seconds(index: int | None) -> float:
+        return index / rate_hz if index is not None else float("nan")
+
+    index, why_not = found[convergence]
     return GaitMetrics(
         converged=index is not None,
-        convergence_time_s=index / rate_hz if index is not None else float("nan"),
+        convergence_time_s=seconds(index),
+        convergence_time_std_s=seconds(found["std"][0]),
+        convergence_time_distance_s=seconds(found["distance"][0]),
         phase_deviation=phase_deviation(phi_std, index),
         phi_mean_last=tuple(float(v) for v in mean_last),
         target_distance=target_distance,

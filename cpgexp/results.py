@@ -20,7 +20,8 @@ CORE_COLUMNS = [
     "status", "error", "converged", "convergence_time_s", "success", "phase_deviation", "cot",
     "distance_m", "speed_mps", "phi12", "phi13", "phi14", "gait", "wall_s", "version", "commit",
 ]
-EXTRA_COLUMNS = ["metrics_profile", "not_converged_why", "touch_s", "orbit_offset_max",
+EXTRA_COLUMNS = ["metrics_profile", "convergence_time_std_s", "convergence_time_distance_s",
+                 "sustained", "not_converged_why", "touch_s", "orbit_offset_max",
                  "forward_m", "target_distance_rad", "cpg_period_s", "load_phase_RH",
                  "load_phase_LF", "load_phase_LH", "load_coherence", "gait_load",
                  "grf_RF", "grf_RH", "grf_LF", "grf_LH"]

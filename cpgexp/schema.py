@@ -294,7 +294,11 @@ class SimConfig:
     hold_updates: int = 270           # n0: held in the air, CPGs in phase, then released
     duration_s: float = 40.0          # after release
     cpg_jitter: float = 0.02          # std of a seeded perturbation of each CPG's initial outputs
-    release_jitter_m: float = 0.0     # seeded extra drop height, uniform in [0, this]
+    # physical trial-to-trial variation, each seeded from the trial seed (docs/variation.md)
+    async_prob: float = 0.5           # per update, chance a sensor or a command message misses its slot
+    release_jitter_m: float = 0.01    # extra drop height, uniform in [0, this]
+    release_tilt_deg: float = 1.0     # std of the release roll, pitch and yaw
+    contact_jitter: float = 0.05      # relative std of each foot's friction and pad stiffness
 
     def __post_init__(self) -> None:
         check_range(self, "control_hz", 1.0, 1000.0)
@@ -303,7 +307,10 @@ class SimConfig:
         check_range(self, "hold_updates", 0, 100000)
         check_range(self, "duration_s", 0.0, 3600.0, low_open=True)
         check_range(self, "cpg_jitter", 0.0, 0.5)
+        check_range(self, "async_prob", 0.0, 1.0)
         check_range(self, "release_jitter_m", 0.0, 0.1)
+        check_range(self, "release_tilt_deg", 0.0, 10.0)
+        check_range(self, "contact_jitter", 0.0, 0.2)
 
 
 @dataclass
@@ -328,13 +335,13 @@ class MetricsConfig:
     profile, convergence and target_gait are checked against cpgexp.metrics by config."""
 
     profile: str = "authors"  # authors | raw | printed
-    convergence: str = "std"  # std: φ^std crossing (eq. 15); distance: authors' method 2
+    convergence: str = "distance"  # distance: authors' method 2 (their figure code); std: eq. 15
     window: int = 51  # samples of the trailing φ^std window (the authors' idx-50..idx)
     threshold: float = 0.7  # φ_t^std of eq. 15
     distance_threshold_rad: float = 1.4  # method 2's distance to the target gait
     target_gait: str = "trot"  # trot | pace | bound | pronk
-    success_time_s: float = 20.0  # success needs T below this (the authors' rule)
-    success_tolerance_rad: float = 1.4  # and the last-seconds mean φ this close to the target
+    success_time_s: float = 20.0  # success: T below this (the authors' rule)
+    success_tolerance_rad: float = 1.4  # sustained: also the last-seconds mean φ this close
     last_s: float = 5.0  # the phase differences are averaged over the last seconds
     load_last_s: float = 20.0  # the load phases use the last seconds
     load_tolerance_cycles: float = 0.1  # gait_load: per-leg distance to a reference gait

@@ -38,8 +38,10 @@ def cfg():
 
 def test_a_trot_that_forms_after_the_switch_succeeds(cfg):
     row = evaluate(cfg, synthetic_trace(), FACTS)
-    assert row["status"] == "ok" and row["converged"] and row["success"]
+    assert row["status"] == "ok" and row["converged"] and row["success"] and row["sustained"]
     assert SWITCH_S <= row["convergence_time_s"] <= SWITCH_S + 2.5
+    assert row["convergence_time_s"] == row["convergence_time_distance_s"]  # the default method
+    assert SWITCH_S <= row["convergence_time_std_s"] <= SWITCH_S + 2.5
     assert row["gait"] == "trot" and row["target_distance_rad"] < 0.05
     assert (row["phi12"], row["phi13"], row["phi14"]) == pytest.approx((np.pi, np.pi, 0.0), abs=0.05)
     assert row["forward_m"] == pytest.approx(SPEED * (SECONDS - 1 / RATE))
@@ -57,13 +59,24 @@ def test_uncoordinated_legs_do_not_converge(cfg):
     trace.cpg_outputs = 0.88 * np.stack((np.sin(psi), np.cos(psi)), axis=1)
     row = evaluate(cfg, trace, FACTS)
     assert not row["converged"] and not row["success"] and row["status"] == "ok"
+    assert not row["sustained"]
 
 
-def test_backward_walking_is_no_success(cfg):
+def test_backward_walking_succeeds_by_the_authors_rule_but_is_not_sustained(cfg):
     trace = synthetic_trace()
     trace.base_position[:, 0] *= -1
     row = evaluate(cfg, trace, FACTS)
-    assert row["converged"] and row["forward_m"] < 0 and not row["success"]
+    assert row["converged"] and row["forward_m"] < 0 and row["success"]
+    assert not row["sustained"]
+
+
+def test_a_late_trot_is_no_success_and_the_selected_method_decides(cfg):
+    late = compose(["metrics.success_time_s=5"])  # T ≈ 8 s is then too late
+    row = evaluate(late, synthetic_trace(), FACTS)
+    assert row["converged"] and not row["success"] and not row["sustained"]
+    by_std = evaluate(compose(["metrics.convergence=std"]), synthetic_trace(), FACTS)
+    assert by_std["convergence_time_s"] == by_std["convergence_time_std_s"]
+    assert by_std["metrics_profile"] == "authors/std"
 
 
 @pytest.mark.parametrize("change", ["sink", "tip"])
@@ -74,7 +87,7 @@ def test_a_fall_is_a_fell_row(cfg, change):
     else:  # rolled 70° onto its side
         trace.base_rpy[-10:, 0] = np.radians(70)
     row = evaluate(cfg, trace, FACTS)
-    assert row["status"] == "fell" and not row["success"]
+    assert row["status"] == "fell" and row["success"] and not row["sustained"]
 
 
 def test_a_non_finite_state_is_a_diverged_row(cfg):

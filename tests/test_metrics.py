@@ -112,11 +112,46 @@ def test_authors_profile_rejects_off_centre_orbits_stalls_and_no_touch():
     assert shifted.orbit_offset_max == pytest.approx(0.4, abs=0.02)
     assert metrics.gait_metrics(out, grf, 60.0, 25.0, profile="raw").converged  # no guard there
     t = np.arange(2400)
-    still = metrics.gait_metrics(circle([0, 0, 0, 0], t), np.full((2400, 4), 8.0), 60.0, 25.0)
+    still = metrics.gait_metrics(circle([0, 0, 0, 0], t), np.full((2400, 4), 8.0), 60.0, 25.0,
+                                 convergence="std")  # the stall guard is method 1's
     assert not still.converged and still.gait == "pronk" and "stall" in still.why_not
     assert np.isnan(still.convergence_time_s) and np.isnan(still.phase_deviation)
+    by_distance = metrics.gait_metrics(circle([0, 0, 0, 0], t), np.full((2400, 4), 8.0), 60.0, 25.0)
+    assert not by_distance.converged and by_distance.why_not == "no crossing"
+    assert np.isnan(by_distance.convergence_time_std_s)
     airborne = metrics.gait_metrics(*synthetic_trot()[:1], np.zeros((2400, 4)), 60.0, 25.0)
     assert airborne.why_not == "no touch" and not airborne.converged
+
+
+def stepped_trot(step: int, samples: int = 1200) -> np.ndarray:
+    """CPG outputs in phase until `step`, an exact trot from then on."""
+    t = np.arange(samples)
+    phases = np.where(t[:, None] < step, 0.0, [0, np.pi, np.pi, 0])
+    angle = 2 * np.pi * t[:, None] / 51.0 + phases
+    return np.stack((np.sin(angle), np.cos(angle)), axis=1) * 0.88
+
+
+def test_both_methods_known_answers_on_a_step_into_trot():
+    """Raw profile: the distance to trot drops from 4.44 to 0 at the step; φ^std of a
+    two-valued window is 2π·sqrt(p(1-p)), ≥ 0.7 until the whole 51-sample window is new."""
+    out = stepped_trot(300)
+    grf = np.full((len(out), 4), 8.0)
+    m = metrics.gait_metrics(out, grf, 60.0, 25.0, profile="raw")
+    assert m.convergence_time_distance_s == 300 / 60.0
+    assert m.convergence_time_std_s == 350 / 60.0
+    assert m.converged and m.convergence_time_s == 300 / 60.0  # distance is the default
+    by_std = metrics.gait_metrics(out, grf, 60.0, 25.0, profile="raw", convergence="std")
+    assert by_std.convergence_time_s == 350 / 60.0 and by_std.convergence_index == 350
+    assert by_std.convergence_time_distance_s == 300 / 60.0
+
+
+def test_distance_method_known_answer_on_a_linear_approach():
+    """Authors' profile on synthetic_trot: after sample 300 the distance to trot is
+    sqrt(2)·π·(1 - t/600), linear, so the smoothing keeps it; it reaches 1.4 rad at
+    t = 411, i.e. 381 samples after the touch moment (sample 30)."""
+    out, grf = synthetic_trot()
+    m = metrics.gait_metrics(out, grf, 60.0, 25.0)
+    assert m.convergence_index == 381 and m.convergence_time_distance_s == 381 / 60.0
 
 
 def load_waves(lags, period=51.0, samples=1200, noise=0.0, seed=0):

@@ -126,7 +126,9 @@ def test_a_lateral_push_moves_the_body_sideways(engine):
 
 @pytest.mark.parametrize("engine", ENGINES)
 def test_a_timed_lock_holds_the_leg_from_its_time(engine):
-    trace, _ = trace_of([f"sim={engine}", "perturbation=lock", "perturbation.t_s=1"])
+    # a level release on equal feet, so RF and LF move alike until the lock
+    trace, _ = trace_of([f"sim={engine}", "perturbation=lock", "perturbation.t_s=1",
+                         "sim.release_tilt_deg=0", "sim.contact_jitter=0"])
     lock = trace.release + 60
     speed = np.abs(trace.joint_velocity)
     rf, lf = speed[:, 1:3], speed[:, 7:9]  # hip2 and knee of RF and LF

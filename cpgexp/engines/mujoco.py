@@ -41,6 +41,7 @@ import mujoco
 import numpy as np
 
 from cpgexp.quadruped.model import JOINTS_PER_LEG, Ground, Observation
+from cpgexp.quadruped.variation import FootContacts
 from cpgexp.schema import LEGS, MujocoSimConfig, QuadrupedConfig, ScenarioConfig, SimConfig
 from cpgexp.world import GRAVITY
 from cpgexp.resources import resolve_path
@@ -58,7 +59,8 @@ LATE_PAYLOAD_MASS_KG = 1e-6  # a timed payload rides along weightless until it i
 
 
 def build_model(robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig,
-                ground: Ground | None = None, late_payload=None) -> mujoco.MjModel:
+                ground: Ground | None = None, late_payload=None,
+                feet: FootContacts | None = None) -> mujoco.MjModel:
     """Compile the URDF plus floor, servos, pads, sensors, hold weld and payload."""
     urdf = resolve_path(robot.urdf)
     if not urdf.is_file():
@@ -86,29 +88,37 @@ def build_model(robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig
     base = spec.body("base")
     base.add_freejoint(name="root")
     mu = robot.foot_friction ** 2  # Bullet's combined friction is the product of both bodies'
+    n = len(LEGS)
+    foot_mu = robot.foot_friction * (feet.friction if feet else np.full(n, robot.foot_friction))
+    stiffness = feet.stiffness_n_m if feet else np.full(n, robot.foot_stiffness_n_m)
+    damping = feet.damping_n_s_m if feet else np.full(n, robot.foot_damping_n_s_m)
+    # MuJoCo takes the larger of two geoms' friction: a floor no rougher than any foot lets
+    # each foot's own coefficient act
+    floor_mu = min(mu, float(foot_mu.min()))
     field = ground.heightfield if ground is not None else None
     if field is None:
-        floor = spec.worldbody.add_geom(name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE,
-                                        size=[0, 0, 1], friction=[mu, 0, 0], contype=0, conaffinity=1)
+        floor = spec.worldbody.add_geom(name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[0, 0, 1],
+                                        friction=[floor_mu, 0, 0], contype=0, conaffinity=1)
     else:
-        floor = _add_heightfield(spec, field, mu)
+        floor = _add_heightfield(spec, field, floor_mu)
     floor.condim = 3
     robot_mass = sum(b.mass for b in spec.bodies)
-    feet = [spec.body(f"{leg}_shank") for leg in LEGS]
+    shanks = {f"{leg}_shank": k for k, leg in enumerate(LEGS)}
     for geom in spec.geoms:  # robot geoms touch the floor only, never each other
         if geom.name == "floor":
             continue
         is_foot = geom.type == mujoco.mjtGeom.mjGEOM_SPHERE
+        leg = shanks.get(geom.parent.name) if is_foot else None
         geom.contype = 1 if (is_foot or not feet_only) else 0
         geom.conaffinity = 0
         geom.condim = 3
-        geom.friction = [mu, 0, 0]
-        if is_foot and robot.foot_stiffness_n_m > 0:
+        geom.friction = [mu if leg is None else float(foot_mu[leg]), 0, 0]
+        if leg is not None and robot.foot_stiffness_n_m > 0:
             foot_mass = robot_mass / len(LEGS)
-            timeconst = math.sqrt(foot_mass / robot.foot_stiffness_n_m)  # MuJoCo keeps it ≥ 2 dt
-            dampratio = robot.foot_damping_n_s_m / (2.0 * math.sqrt(robot.foot_stiffness_n_m * foot_mass))
+            timeconst = math.sqrt(foot_mass / stiffness[leg])  # MuJoCo keeps it ≥ 2 dt
+            dampratio = damping[leg] / (2.0 * math.sqrt(stiffness[leg] * foot_mass))
             geom.solref = [timeconst, dampratio]
-    for leg, foot in zip(LEGS, feet):
+    for leg, foot in zip(LEGS, (spec.body(name) for name in shanks)):
         sphere = next(g for g in spec.geoms if g.parent.name == foot.name and g.type == mujoco.mjtGeom.mjGEOM_SPHERE)
         foot.add_site(name=f"{leg}_foot", pos=sphere.pos, size=[sphere.size[0] * 1.5, 0, 0])
         spec.add_sensor(name=f"{leg}_grf", type=mujoco.mjtSensor.mjSENS_TOUCH,
@@ -175,13 +185,13 @@ class MujocoQuadrupedWorld:
 
     def __init__(self, robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig,
                  gui: bool = False, render: bool = False, ground: Ground | None = None,
-                 late_payload=None) -> None:
+                 late_payload=None, feet: FootContacts | None = None) -> None:
         if gui:
             raise ValueError("sim=mujoco has no --gui window; use sim=pybullet for it")
         if render:
             raise ValueError("sim=mujoco has no camera yet; record or render with sim=pybullet")
         self.robot_cfg, self.scenario, self.sim = robot, scenario, sim
-        self.model = build_model(robot, scenario, sim, ground, late_payload)
+        self.model = build_model(robot, scenario, sim, ground, late_payload, feet)
         self.data = mujoco.MjData(self.model)
         m = self.model
         names = [f"{leg}_{j}" for leg in LEGS for j in JOINTS_PER_LEG]
@@ -236,14 +246,17 @@ class MujocoQuadrupedWorld:
         """A world-frame force on the body's centre of mass during the next update, N."""
         self.data.xfrc_applied[self._base, :3] = force
 
-    def hold_in_air(self, height: float) -> None:
-        """Fix the body at `height`, level (legs free to move), as the paper's initialisation."""
+    def hold_in_air(self, height: float,
+                    quaternion_xyzw: tuple[float, float, float, float] = (0, 0, 0, 1)) -> None:
+        """Fix the body at `height` in this orientation (legs free to move), as the paper's
+        initialisation."""
         d = self.data
+        x, y, z, w = quaternion_xyzw
         d.qpos[0:3] = [0.0, 0.0, height]
-        d.qpos[3:7] = [1.0, 0.0, 0.0, 0.0]
+        d.qpos[3:7] = [w, x, y, z]
         d.qvel[0:6] = 0.0
         d.mocap_pos[0] = [0.0, 0.0, height]
-        d.mocap_quat[0] = [1.0, 0.0, 0.0, 0.0]
+        d.mocap_quat[0] = [w, x, y, z]
         d.eq_active[self._hold] = 1
         mujoco.mj_forward(self.model, d)
 

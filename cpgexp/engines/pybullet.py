@@ -24,6 +24,7 @@ import numpy as np
 from cpgexp.engines import silenced_stdio
 from cpgexp.quadruped.model import JOINTS_PER_LEG, Ground, Observation
 from cpgexp.quadruped.scenarios import LOCKED_JOINT_TORQUE_NM, locked_joints, payload
+from cpgexp.quadruped.variation import FootContacts
 from cpgexp.resources import resolve_path
 from cpgexp.schema import LEGS, QuadrupedConfig, ScenarioConfig, SimConfig
 from cpgexp.world import GRAVITY
@@ -82,7 +83,7 @@ class PyBulletSession:
 class QuadrupedWorld:
     def __init__(self, robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig,
                  gui: bool = False, render: bool = False, ground: Ground | None = None,
-                 late_payload=None) -> None:
+                 late_payload=None, feet: FootContacts | None = None) -> None:
         urdf = resolve_path(robot.urdf)
         if not urdf.is_file():
             raise FileNotFoundError(f"robot.urdf: no such file: {urdf}")
@@ -107,11 +108,15 @@ class QuadrupedWorld:
                              f"<leg>_<joint> for legs {LEGS} and joints {JOINTS_PER_LEG}") from None
         self.joint_list = self.joints.ravel().tolist()
         self.foot_links = self.joints[:, 2]  # the shank carries the foot sphere
-        for link in self.foot_links:
-            c.changeDynamics(self.body, int(link), lateralFriction=robot.foot_friction)
+        n = len(LEGS)
+        friction = feet.friction if feet else np.full(n, robot.foot_friction)
+        stiffness = feet.stiffness_n_m if feet else np.full(n, robot.foot_stiffness_n_m)
+        damping = feet.damping_n_s_m if feet else np.full(n, robot.foot_damping_n_s_m)
+        for leg, link in enumerate(self.foot_links):
+            c.changeDynamics(self.body, int(link), lateralFriction=float(friction[leg]))
             if robot.foot_stiffness_n_m > 0:  # a rubber foot pad instead of a rigid contact
-                c.changeDynamics(self.body, int(link), contactStiffness=robot.foot_stiffness_n_m,
-                                 contactDamping=robot.foot_damping_n_s_m)
+                c.changeDynamics(self.body, int(link), contactStiffness=float(stiffness[leg]),
+                                 contactDamping=float(damping[leg]))
         for joint in self.joint_list:  # the servo's no-load speed bounds every joint
             c.changeDynamics(self.body, joint, maxJointVelocity=robot.max_speed_rad_s)
         self.robot_mass = sum(c.getDynamicsInfo(self.body, j)[0] for j in [-1] + self.joint_list)
@@ -188,15 +193,17 @@ class QuadrupedWorld:
         """A world-frame force on the body's origin during the next update, N."""
         self._push = force.tolist() if np.any(force) else None
 
-    def hold_in_air(self, height: float) -> None:
-        """Fix the body at `height` (legs free to move), as the paper's initialisation does."""
-        c = self.client
-        c.resetBasePositionAndOrientation(self.body, [0, 0, height], [0, 0, 0, 1])
+    def hold_in_air(self, height: float,
+                    quaternion_xyzw: tuple[float, float, float, float] = (0, 0, 0, 1)) -> None:
+        """Fix the body at `height` in this orientation (legs free to move), as the paper's
+        initialisation does."""
+        c, where, turn = self.client, [0, 0, height], list(quaternion_xyzw)
+        c.resetBasePositionAndOrientation(self.body, where, turn)
         if self._payload is not None:
-            x, y, z = self._payload.centre_m
-            c.resetBasePositionAndOrientation(self.payload, [x, y, height + z], [0, 0, 0, 1])
+            on_body, _ = c.multiplyTransforms(where, turn, list(self._payload.centre_m), [0, 0, 0, 1])
+            c.resetBasePositionAndOrientation(self.payload, on_body, turn)
         self._hold = c.createConstraint(self.body, -1, -1, -1, pybullet.JOINT_FIXED, [0, 0, 0],
-                                        [0, 0, 0], [0, 0, height])
+                                        [0, 0, 0], where, childFrameOrientation=turn)
         c.changeConstraint(self._hold, maxForce=1e4)
 
     def release(self) -> None:

@@ -38,7 +38,8 @@ class QuadrupedEngine(Protocol):
     robot_mass: float
     total_mass: float
 
-    def hold_in_air(self, height: float) -> None: ...
+    def hold_in_air(self, height: float,
+                    quaternion_xyzw: tuple[float, float, float, float] = (0, 0, 0, 1)) -> None: ...
 
     def release(self) -> None: ...
 

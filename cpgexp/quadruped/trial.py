@@ -25,6 +25,7 @@ from cpgexp.metrics import (cost_of_transport, cpg_period, gait_metrics, load_ph
 from cpgexp.quadruped.model import Observation
 from cpgexp.quadruped.perturbations import SensorFault, event_update
 from cpgexp.quadruped.sensors import GrfSensor
+from cpgexp.quadruped.variation import LinkAsynchrony, stream
 from cpgexp.quadruped.world import Quadruped
 from cpgexp.schema import LEGS
 from cpgexp.world import GRAVITY
@@ -119,6 +120,7 @@ class QuadrupedTrial:
             event = event_update(cfg.perturbation, sim.control_hz)
             self.fault = SensorFault(cfg.perturbation,
                                      None if event is None else event + sim.hold_updates)
+            self.link = LinkAsynchrony(sim.async_prob, stream(cfg.seed, "async"))
             self.observation = world.reset(cfg.seed, self.motor_map(self.cpg.outputs))
         except BaseException:
             world.close()
@@ -126,11 +128,12 @@ class QuadrupedTrial:
 
     def step(self, modulation: np.ndarray | None = None) -> tuple[np.ndarray, Observation, np.ndarray]:
         """One update: the CPG outputs that drove it (2, 4), what the world observed, and the
-        sensed GRF; `modulation` (2, 4) is added to the feedback term f(n) of eq. 1."""
-        cpg = self.cpg
+        sensed GRF; `modulation` (2, 4) is added to the feedback term f(n) of eq. 1. The
+        command and the GRF pass the links of a controller not in lockstep with the world."""
+        cpg, link = self.cpg, self.link
         outputs = cpg.outputs
-        self.observation = obs = self.world.step(self.motor_map(outputs))
-        sensed = self.sensor(self.fault(obs.grf))
+        self.observation = obs = self.world.step(link.command(self.motor_map(outputs)))
+        sensed = self.sensor(self.fault(link.sense(obs.grf)))
         f = self.feedback(sensed, cpg)
         cpg.step(f if modulation is None else f + modulation)
         return outputs, obs, sensed
@@ -220,8 +223,9 @@ def evaluate(cfg: ExperimentConfig, trace: Trace, facts: dict) -> dict:
     power = mechanical_power(trace.joint_torque[after][start:], trace.joint_velocity[after][start:])
     duration = (len(position) - start) / trace.rate_hz
     cot = cost_of_transport(power, 1.0 / trace.rate_hz, facts["total_mass"], distance, GRAVITY)
-    success = (gait.converged and gait.convergence_time_s < m.success_time_s
-               and gait.target_distance <= m.success_tolerance_rad and not fell and forward_m > 0)
+    success = gait.converged and gait.convergence_time_s < m.success_time_s  # the authors' rule
+    sustained = (success and gait.target_distance <= m.success_tolerance_rad and not fell
+                 and forward_m > 0)
     recent = max(2, int(round(m.load_last_s * trace.rate_hz)))
     period = cpg_period(outputs[-recent:])
     load = load_phases(force[-recent:], period, m.load_tolerance_cycles)
@@ -231,10 +235,13 @@ def evaluate(cfg: ExperimentConfig, trace: Trace, facts: dict) -> dict:
         "metrics_profile": f"{m.profile}/{m.convergence}",
         "converged": gait.converged,
         "convergence_time_s": gait.convergence_time_s,
+        "convergence_time_std_s": gait.convergence_time_std_s,
+        "convergence_time_distance_s": gait.convergence_time_distance_s,
         "not_converged_why": gait.why_not,
         "touch_s": gait.start / trace.rate_hz,
         "orbit_offset_max": gait.orbit_offset_max,
         "success": bool(success),
+        "sustained": bool(sustained),
         "phase_deviation": gait.phase_deviation,
         "cot": cot,
         "distance_m": distance,

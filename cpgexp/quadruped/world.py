@@ -15,6 +15,7 @@ from cpgexp.quadruped.model import Ground, Observation, QuadrupedEngine
 from cpgexp.quadruped.motor_map import MotorMap
 from cpgexp.quadruped.perturbations import event_update, push_forces, timed_payload
 from cpgexp.quadruped.terrain import gravity, heightfield, start_clearance
+from cpgexp.quadruped.variation import FootContacts, foot_contacts, release_pose
 from cpgexp.schema import (LEGS, PerturbationConfig, QuadrupedConfig, ScenarioConfig, SimConfig,
                            TerrainConfig)
 
@@ -37,11 +38,13 @@ def engine_class(engine: str) -> type:
 
 def make_engine(robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig,
                 gui: bool = False, render: bool = False, ground: Ground | None = None,
-                late_payload=None) -> QuadrupedEngine:
+                late_payload=None, feet: FootContacts | None = None) -> QuadrupedEngine:
     """The engine world `sim.name` selects; render=True prepares it for camera images (a
-    non-flat ground or a timed payload only when asked, so the plain S1-S4 worlds are built
-    exactly as before)."""
+    non-flat ground, a timed payload or per-foot contacts only when asked, so the plain S1-S4
+    worlds are built exactly as before)."""
     extras = {}
+    if feet is not None:
+        extras["feet"] = feet
     if ground is not None:
         extras["ground"] = ground
     if late_payload is not None:
@@ -65,7 +68,8 @@ class Quadruped:
         if self.terrain.name != "flat":
             ground = Ground(gravity(self.terrain), heightfield(self.terrain, seed))
         self._payload = timed_payload(self.perturbation)
-        self.engine = make_engine(robot, scenario, sim, gui, render, ground, self._payload)
+        self.engine = make_engine(robot, scenario, sim, gui, render, ground, self._payload,
+                                  foot_contacts(robot, sim, seed))
         self._event = event_update(self.perturbation, sim.control_hz)
         updates = int(round(sim.duration_s * sim.control_hz)) + 1
         self._pushes = push_forces(self.perturbation, updates, sim.control_hz,
@@ -82,30 +86,32 @@ class Quadruped:
         return self.engine.total_mass
 
     def reset(self, seed: int, pose: np.ndarray | None = None) -> Observation:
-        """Hold the body in the air at the drop height (+ the seeded `sim.release_jitter_m`)
-        with the joints at `pose` (2, 4), the locked pose if None, at rest.
+        """Hold the body in the air at the drop height, in the seeded release pose
+        (`sim.release_jitter_m`, `sim.release_tilt_deg`), with the joints at `pose` (2, 4), the
+        locked pose if None, at rest.
 
         Once per world: an engine keeps contact and solver state across a reset, so a new
         episode needs a new world to be a function of its seed alone."""
         if self._updates is not None:
             raise RuntimeError("Quadruped.reset: one episode per world; make a new Quadruped")
-        rng = np.random.default_rng(seed)
         engine, robot, sim = self.engine, self.robot, self.sim
         phases = np.linspace(0, 2 * np.pi, CYCLE_SAMPLES, endpoint=False)
         cycle = [self.motor_map(np.array([[np.sin(p)], [np.cos(p)]]) * CYCLE_AMPLITUDE)
                  for p in phases]
         reach = max(engine.foot_depth(p) for p in cycle)
         self.standing_height = engine.foot_depth(self.locked_pose)
-        jitter = rng.uniform(0.0, sim.release_jitter_m) if sim.release_jitter_m > 0 else 0.0
-        height = reach + robot.release_height_m + jitter + start_clearance(self.terrain)
-        engine.hold_in_air(height)
+        drop = release_pose(sim, seed)
+        height = (reach + robot.release_height_m + drop.extra_height_m + drop.tilt_clearance_m
+                  + start_clearance(self.terrain))
+        engine.hold_in_air(height, drop.quaternion_xyzw)
         start = self.locked_pose if pose is None else np.asarray(pose)
         engine.set_joint_positions(start)
         self._updates = 0
         joints = np.column_stack([np.full(len(LEGS), robot.hip1_rad), start.T]).ravel()
         return Observation(grf=np.zeros(len(LEGS)), joint_torque=np.zeros(3 * len(LEGS)),
                            joint_velocity=np.zeros(3 * len(LEGS)),
-                           base_position=np.array([0.0, 0.0, height]), base_rpy=np.zeros(3),
+                           base_position=np.array([0.0, 0.0, height]),
+                           base_rpy=np.array(drop.rpy_rad),
                            joint_position=joints)
 
     def step(self, hip2_knee: np.ndarray) -> Observation:

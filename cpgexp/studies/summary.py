@@ -31,9 +31,40 @@ def metric_rows(trials: pd.DataFrame, metric: str) -> pd.DataFrame:
     return trials[trials["status"] == "ok"]
 
 
+def _numbers(values: pd.Series) -> np.ndarray:
+    v = pd.to_numeric(values, errors="coerce").to_numpy(dtype=float)
+    return v[np.isfinite(v)]
+
+
+T_RESOLUTION_S = 1e-6  # T is a whole number of control updates: coarser than this by far
+FORWARD_RESOLUTION_M = 1e-3
+
+
+def replicate_diversity(group: pd.DataFrame) -> dict:
+    """How independent a group's trials are: distinct T among its successes (T is a whole
+    number of control updates, so distinct values differ by at least one update), their
+    range, the coefficient of variation of the forward distance over all finished trials,
+    and the number of distinct outcomes (status, success, T and forward distance to 1 mm)."""
+    success = _truthy(group["success"])
+    t = _numbers(group.loc[success, "convergence_time_s"])
+    t_steps = np.unique(np.round(t / T_RESOLUTION_S))
+    finished = group[group["status"].isin(["ok", "fell"])]
+    forward = _numbers(finished["forward_m"]) if "forward_m" in group else np.zeros(0)
+    mean = forward.mean() if len(forward) else math.nan
+    cv = forward.std(ddof=1) / abs(mean) if len(forward) > 1 and mean != 0 else math.nan
+    time_s = pd.to_numeric(group["convergence_time_s"], errors="coerce")
+    moved = pd.to_numeric(group.get("forward_m", pd.Series(math.nan, group.index)), errors="coerce")
+    outcomes = pd.DataFrame({"status": group["status"].astype(str), "success": success,
+                             "T": (time_s / T_RESOLUTION_S).round(),
+                             "forward": (moved / FORWARD_RESOLUTION_M).round()})
+    return {"n_distinct_T": len(t_steps), "T_min": float(t.min()) if len(t) else math.nan,
+            "T_max": float(t.max()) if len(t) else math.nan, "forward_cv": cv,
+            "n_outcomes": len(outcomes.drop_duplicates())}
+
+
 def _per_group(trials: pd.DataFrame, swept: list[str]) -> pd.DataFrame:
-    """Per grid point: n, success rate, and mean/std/median of T, φ^s, COT and speed, each
-    over the trials it is defined on (metric_rows)."""
+    """Per grid point: n, success and sustained rates, mean/std/median of T, φ^s, COT and
+    speed, each over the trials it is defined on (metric_rows), and replicate diversity."""
     groups = GROUP_COLUMNS + [k for k in swept if k not in GROUP_COLUMNS]
     rows = []
     if "trial_key" in trials:  # sums in a fixed order: a byte-stable summary
@@ -43,12 +74,15 @@ def _per_group(trials: pd.DataFrame, swept: list[str]) -> pd.DataFrame:
         row = dict(zip(groups, key if isinstance(key, tuple) else (key,)))
         row.update({"n": len(group), "n_success": int(success.sum()),
                     "success_rate": float(success.mean()),
+                    **({"n_sustained": int(_truthy(group["sustained"]).sum())}
+                       if "sustained" in group else {}),
                     "n_converged": int(_truthy(group["converged"]).sum()),
                     "n_fell": int((group["status"] == "fell").sum()),
                     "n_error": int(group["status"].isin(["error", "diverged"]).sum())})
         for metric, prefix in (("convergence_time_s", "T"), ("phase_deviation", "phase_deviation"),
                                ("cot", "cot"), ("speed_mps", "speed")):
             row.update(_stats(metric_rows(group, metric)[metric], prefix))
+        row.update(replicate_diversity(group))
         # how far every finished trial ended from the target gait: informative when none succeed
         row.update(_stats(group["target_distance_rad"], "target_distance"))
         if "gait_load" in group:  # the load-phase gait, independent of the CPG metric
