@@ -91,7 +91,8 @@ def metrics_table(row: dict, title: str) -> Table:
     table.add_column("metric")
     table.add_column("value", justify="right")
     for key in ("status", "error", "metrics_profile", "converged", "not_converged_why",
-                "convergence_time_s", "success", "gait", "phi12", "phi13", "phi14",
+                "convergence_time_s", "convergence_time_std_s", "convergence_time_distance_s",
+                "success", "sustained", "gait", "phi12", "phi13", "phi14",
                 "target_distance_rad", "gait_load", "load_phase_RH", "load_phase_LF",
                 "load_phase_LH", "load_coherence", "phase_deviation", "cot", "distance_m",
                 "forward_m", "speed_mps", "wall_s"):

@@ -13,21 +13,14 @@ import time
 from pathlib import Path
 from typing import Iterable
 
+from cpgexp.quadruped.row import columns
 from cpgexp.resources import source_checkout
 
-CORE_COLUMNS = [
-    "study", "trial_key", "seed", "robot", "cpg", "feedback", "feedback_param", "scenario",
-    "status", "error", "converged", "convergence_time_s", "success", "phase_deviation", "cot",
-    "distance_m", "speed_mps", "phi12", "phi13", "phi14", "gait", "wall_s", "version", "commit",
-]
-EXTRA_COLUMNS = ["metrics_profile", "convergence_time_std_s", "convergence_time_distance_s",
-                 "sustained", "not_converged_why", "touch_s", "orbit_offset_max",
-                 "forward_m", "target_distance_rad", "cpg_period_s", "load_phase_RH",
-                 "load_phase_LF", "load_phase_LH", "load_coherence", "gait_load",
-                 "grf_RF", "grf_RH", "grf_LF", "grf_LH"]
-# written only by studies with a perturbation or terrain (older tables keep their header)
-ROBUSTNESS_COLUMNS = ["perturbation", "terrain", "perturbation_size", "fault_s", "recovery_s",
-                      "recovered", "fell_after", "distance_after_m", "gait_after"]
+# the quadruped's columns are the fields of its typed row; robustness columns are written only
+# by studies with a perturbation or terrain (older tables keep their header)
+CORE_COLUMNS = columns("core")
+EXTRA_COLUMNS = columns("extra")
+ROBUSTNESS_COLUMNS = columns("robustness")
 RESULT_FILES = ("trials.csv", "config.yaml", "summary.csv")
 LOCK_FILE = ".lock"
 STATUSES = ("ok", "fell", "diverged", "error")

@@ -94,3 +94,29 @@ def test_a_non_finite_state_is_a_diverged_row(cfg):
     trace = synthetic_trace()
     trace.cpg_outputs[HOLD + 100, 0, 2] = np.nan
     assert evaluate(cfg, trace, FACTS)["status"] == "diverged"
+
+
+def test_every_evaluated_column_is_a_field_of_the_typed_row(cfg):
+    from cpgexp.quadruped.row import by_source
+    from cpgexp.results import columns_for
+
+    measured = evaluate(cfg, synthetic_trace(), FACTS)
+    assert set(measured) == set(by_source("outcome") + by_source("metric"))
+    assert set(measured) <= set(columns_for(robustness=True))  # the table writes them all
+
+
+def test_an_unknown_or_missing_row_key_is_an_error(cfg):
+    from cpgexp.quadruped.row import QuadrupedRow, RowError, by_source
+
+    measured = evaluate(cfg, synthetic_trace(), FACTS)
+    identity = {k: "x" for k in by_source("identity") + by_source("run")}
+    with pytest.raises(RowError, match="unknown column 'new_metric'"):
+        QuadrupedRow.assemble({**identity, **measured, "new_metric": 1.0})
+    del measured["cot"]
+    with pytest.raises(RowError, match="missing column 'cot'"):
+        QuadrupedRow.assemble({**identity, **measured})
+    error_row = QuadrupedRow.assemble({**identity, "status": "error", "error": "E: x"})
+    assert error_row.as_dict()["status"] == "error" and "cot" not in error_row.as_dict()
+    with pytest.raises(RowError, match="missing column 'fault_s'"):
+        QuadrupedRow.assemble({**identity, **evaluate(cfg, synthetic_trace(), FACTS),
+                               "recovered": True})

@@ -24,6 +24,7 @@ from cpgexp.metrics import (cost_of_transport, cpg_period, gait_metrics, load_ph
                             mechanical_power, phase_differences, phase_std_sum, recovery_time)
 from cpgexp.quadruped.model import Observation
 from cpgexp.quadruped.perturbations import SensorFault, event_update
+from cpgexp.quadruped.row import QuadrupedRow
 from cpgexp.quadruped.sensors import GrfSensor
 from cpgexp.quadruped.variation import LinkAsynchrony, stream
 from cpgexp.quadruped.world import Quadruped
@@ -202,7 +203,8 @@ def recovery(cfg: ExperimentConfig, trace: Trace, facts: dict) -> dict:
 
 
 def evaluate(cfg: ExperimentConfig, trace: Trace, facts: dict) -> dict:
-    """The metric columns of one trial (README "Results") from its trace."""
+    """The outcome and metric columns of one trial (QuadrupedRow's `outcome`, `metric` and
+    `recovery` fields) from its trace; run_trial assembles them into the row."""
     m = cfg.metrics
     after = slice(trace.release, None)
     outputs = trace.cpg_outputs[after]
@@ -270,17 +272,18 @@ def run_trial(cfg: ExperimentConfig, study: str = "run", gui: bool = False,
               commit: str = "",
               on_update: Callable[[int, QuadrupedTrial], None] | None = None
               ) -> tuple[dict, Trace | None]:
-    """One complete row of trials.csv; a trial that raises becomes an 'error' row."""
+    """One complete row of trials.csv (a QuadrupedRow, as a dict of its columns); a trial
+    that raises becomes an 'error' row. A row whose keys are not the row's fields raises."""
     began = time.perf_counter()
-    row = {"study": study, "trial_key": cfg.key(), "seed": cfg.seed, "robot": cfg.robot.name,
-           "cpg": cfg.cpg.name, "feedback": cfg.feedback.name,
-           "feedback_param": feedback_param(cfg), "scenario": cfg.scenario.name}
+    values = {"study": study, "trial_key": cfg.key(), "seed": cfg.seed, "robot": cfg.robot.name,
+              "cpg": cfg.cpg.name, "feedback": cfg.feedback.name,
+              "feedback_param": feedback_param(cfg), "scenario": cfg.scenario.name}
     trace = None
     try:
         trace, facts = simulate(cfg, gui=gui, on_update=on_update)
-        row.update(evaluate(cfg, trace, facts))
+        values.update(evaluate(cfg, trace, facts))
     except Exception as exc:  # a crashing trial is a row, and the study goes on
-        row.update({"status": "error", "error": f"{type(exc).__name__}: {exc}"})
-    row.update({"wall_s": round(time.perf_counter() - began, 3), "version": __version__,
-                "commit": commit})
-    return row, trace
+        values.update({"status": "error", "error": f"{type(exc).__name__}: {exc}"})
+    values.update({"wall_s": round(time.perf_counter() - began, 3), "version": __version__,
+                   "commit": commit})
+    return QuadrupedRow.assemble(values).as_dict(), trace
