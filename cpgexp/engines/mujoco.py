@@ -41,13 +41,12 @@ import mujoco
 import numpy as np
 
 from cpgexp.quadruped.model import JOINTS_PER_LEG, Ground, Observation
+from cpgexp.quadruped.scenarios import Payload, locked_joints, payload
 from cpgexp.quadruped.variation import FootContacts
 from cpgexp.schema import LEGS, MujocoSimConfig, QuadrupedConfig, ScenarioConfig, SimConfig
 from cpgexp.world import GRAVITY
 from cpgexp.resources import resolve_path
 
-PAYLOAD_SIZE_M = np.array([0.08, 0.10, 0.03])  # the S4 box, as in the PyBullet world
-BODY_HALF_HEIGHT_M = 0.025
 # PyBullet's foot AABB: the sphere plus a 1 mm margin, as a cube rotated with the shank
 AABB_MARGIN_M = 0.001
 # the servo constraint's impedance: near 1, so loads barely bend the joint (PyBullet's motor
@@ -137,17 +136,22 @@ def build_model(robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig
     spec.add_equality(name="hold", type=mujoco.mjtEq.mjEQ_WELD, objtype=mujoco.mjtObj.mjOBJ_BODY,
                       name1="base", name2="holder", active=False,
                       data=[0.0] * 6 + [1.0, 0.0, 0.0, 0.0, 1.0, 0.0])
-    if scenario.payload_kg > 0:
-        payload = base.add_body(name="payload", pos=[scenario.payload_offset_x_m, 0.0,
-                                                     BODY_HALF_HEIGHT_M + PAYLOAD_SIZE_M[2] / 2])
-        payload.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=(PAYLOAD_SIZE_M / 2).tolist(),
-                         mass=scenario.payload_kg, contype=0 if feet_only else 1, conaffinity=0,
-                         friction=[mu, 0, 0])
-    if late_payload is not None:
-        body = base.add_body(name="late_payload", pos=list(late_payload.centre_m))
-        body.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=(np.array(late_payload.size_m) / 2).tolist(),
-                      mass=LATE_PAYLOAD_MASS_KG, contype=0, conaffinity=0)
+    load = payload(scenario)
+    if load is not None:  # S4: carried from the start (and touching the floor unless feet_only)
+        _add_payload(base, "payload", load, load.mass_kg, 0 if feet_only else 1, mu)
+    if late_payload is not None:  # weightless and intangible until attached
+        _add_payload(base, "late_payload", late_payload, LATE_PAYLOAD_MASS_KG, 0, None)
     return spec.compile()
+
+
+def _add_payload(base, name: str, load: Payload, mass_kg: float, contype: int,
+                 mu: float | None) -> None:
+    """The one payload path: a box body fixed in the base frame where the Payload puts it."""
+    body = base.add_body(name=name, pos=list(load.centre_m))
+    geom = body.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=(np.array(load.size_m) / 2).tolist(),
+                         mass=mass_kg, contype=contype, conaffinity=0)
+    if mu is not None:
+        geom.friction = [mu, 0, 0]
 
 
 def _add_heightfield(spec: mujoco.MjSpec, field, mu: float):
@@ -214,9 +218,7 @@ class MujocoQuadrupedWorld:
         self._base = m.body("base").id
         self.robot_mass = float(sum(m.body_mass[b] for b in range(1, m.nbody) if b not in (payload, late)))
         self.payload_mass = float(m.body_mass[payload]) if payload >= 0 else 0.0
-        self._locked = np.zeros((len(LEGS), 3), dtype=bool)
-        if scenario.locked_leg:
-            self._locked[LEGS.index(scenario.locked_leg), 1:] = True  # hip2 and knee of that leg
+        self._locked = locked_joints(scenario)
         self._any_locked = bool(self._locked.any())
         # clamp the target's lead so a first-order approach at servo_gain_per_s covers at
         # most max_speed·Δt per control update: the speed limit, held on average per update

@@ -23,7 +23,7 @@ import numpy as np
 
 from cpgexp.engines import silenced_stdio
 from cpgexp.quadruped.model import JOINTS_PER_LEG, Ground, Observation
-from cpgexp.quadruped.scenarios import LOCKED_JOINT_TORQUE_NM, locked_joints, payload
+from cpgexp.quadruped.scenarios import LOCKED_JOINT_TORQUE_NM, Payload, locked_joints, payload
 from cpgexp.quadruped.variation import FootContacts
 from cpgexp.resources import resolve_path
 from cpgexp.schema import LEGS, QuadrupedConfig, ScenarioConfig, SimConfig
@@ -127,7 +127,7 @@ class QuadrupedWorld:
         self._locked = locked_joints(scenario)
         self._payload = payload(scenario)
         if self._payload is not None:
-            self._add_payload()
+            self._weld_payload(self._payload)
         self._late_payload = late_payload
         self._push: list[float] | None = None
         # BulletClient builds a new partial on every attribute access: bind the per-update
@@ -149,16 +149,19 @@ class QuadrupedWorld:
     def total_mass(self) -> float:
         return self.robot_mass + self.payload_mass
 
-    def _add_payload(self) -> None:
-        """S4: the payload box, welded to the body at its place."""
-        c, load = self.client, self._payload
+    def _weld_payload(self, load: Payload) -> None:
+        """The one payload path (S4 from the start, a timed payload later): the box, welded
+        to the body at its place in the body frame, where the body stands now."""
+        c = self.client
         half = (np.array(load.size_m) / 2).tolist()
         shape = c.createCollisionShape(pybullet.GEOM_BOX, halfExtents=half)
         visual = c.createVisualShape(pybullet.GEOM_BOX, halfExtents=half, rgbaColor=[0.8, 0.3, 0.2, 1])
-        on_top = list(load.centre_m)
-        self.payload = c.createMultiBody(load.mass_kg, shape, visual, basePosition=on_top)
+        position, orientation = c.getBasePositionAndOrientation(self.body)
+        where, _ = c.multiplyTransforms(position, orientation, list(load.centre_m), [0, 0, 0, 1])
+        self.payload = c.createMultiBody(load.mass_kg, shape, visual, basePosition=where,
+                                         baseOrientation=orientation)
         c.createConstraint(self.body, -1, self.payload, -1, pybullet.JOINT_FIXED, [0, 0, 0],
-                           on_top, [0, 0, 0])
+                           list(load.centre_m), [0, 0, 0])
         self.payload_mass = load.mass_kg
 
     def _load_heightfield(self, field) -> int:
@@ -178,16 +181,7 @@ class QuadrupedWorld:
 
     def attach_payload(self) -> None:
         """Weld the timed payload onto the body where it stands now."""
-        c, load = self.client, self._late_payload
-        half = (np.array(load.size_m) / 2).tolist()
-        shape = c.createCollisionShape(pybullet.GEOM_BOX, halfExtents=half)
-        position, orientation = c.getBasePositionAndOrientation(self.body)
-        where, _ = c.multiplyTransforms(position, orientation, list(load.centre_m), [0, 0, 0, 1])
-        self.payload = c.createMultiBody(load.mass_kg, shape, basePosition=where,
-                                         baseOrientation=orientation)
-        c.createConstraint(self.body, -1, self.payload, -1, pybullet.JOINT_FIXED, [0, 0, 0],
-                           list(load.centre_m), [0, 0, 0])
-        self.payload_mass = load.mass_kg
+        self._weld_payload(self._late_payload)
 
     def set_push(self, force: np.ndarray) -> None:
         """A world-frame force on the body's origin during the next update, N."""
