@@ -344,7 +344,8 @@ def report(folder: Path = typer.Argument(..., help="a results folder of sweep/co
 
 def print_verdicts(results: list, path: Path) -> None:
     """The claims table as the terminal shows it (report.md has the full one)."""
-    colours = {"reproduced": "green", "contradicted": "red", "untestable": "yellow"}
+    colours = {"reproduced": "green", "contradicted": "red", "not reproduced": "magenta",
+               "untestable": "yellow"}
     table = Table(title=f"claims ({len(results)})", header_style="bold")
     for column in ("id", "ours", "statistic", "verdict"):
         table.add_column(column, overflow="fold")

@@ -22,7 +22,7 @@ from typing import Iterator
 
 from omegaconf import OmegaConf
 
-from cpgexp.claims import ClaimsError, ClaimsFile, load_claims
+from cpgexp.claims import VERDICTS, ClaimsError, ClaimsFile, Result, load_claims
 from cpgexp.config import ConfigError
 from cpgexp.executors import run_local, run_submitit
 from cpgexp.resources import conf_dir
@@ -144,7 +144,9 @@ def _plan_runs(plan: dict, folder: Path, overrides: list[str], trials: int | Non
             raise ClaimsError(f"runs.{name}: needs command and overrides")
         base = list(spec.get("overrides", [])) + list(overrides)
         if spec["command"] == "train":
-            for seed in spec.get("seeds", [0, 1, 2]):
+            if not spec.get("seeds"):
+                raise ClaimsError(f"runs.{name}: a train run needs its pre-registered seeds")
+            for seed in spec["seeds"]:
                 seed_name = f"{name}-seed{seed}"
                 done = (folder / seed_name / spec.get("done", "params.json")).is_file()
                 runs.append(Run(seed_name, "train", base + [f"seed={seed}"], 1, int(done)))
@@ -248,7 +250,7 @@ def equivalent_commands(meta: dict, folder: Path) -> list[str]:
     for name, spec in meta["plan"]["runs"].items():
         base = list(spec.get("overrides", [])) + extra
         if spec["command"] == "train":
-            for seed in spec.get("seeds", [0, 1, 2]):
+            for seed in spec["seeds"]:
                 lines.append(shlex.join(["cpgexp", "train", *quick, "--out",
                                          str(folder / f"{name}-seed{seed}"), *base, f"seed={seed}"]))
             continue
@@ -263,15 +265,15 @@ def equivalent_commands(meta: dict, folder: Path) -> list[str]:
 def write_report(folder: Path, claims_file: Path | None = None) -> tuple[Path, list]:
     """report.md and figures/ of a reproduction folder, from its CSVs and the claims file
     (read now: editing a threshold there changes the verdicts without re-simulating)."""
-    from cpgexp.claims import evaluate_all, read_tables
+    from cpgexp.claims import judge_all, read_tables
     from cpgexp.report import paper_figures
 
     folder = Path(folder)
     meta = read_meta(folder)
     path = Path(claims_file) if claims_file else claims_path(meta["paper"])
     claims = load_claims(path)
-    results = evaluate_all(claims, folder)
     tables = read_tables(folder, claims.tables)
+    results = judge_all(claims, tables)
     figures = paper_figures(claims.figures, tables, results, claims.paper_values,
                             folder / "figures")
     names = sorted(p.name for p in folder.iterdir() if p.is_dir() and p.name not in ("figures", "submitit"))
@@ -281,7 +283,7 @@ def write_report(folder: Path, claims_file: Path | None = None) -> tuple[Path, l
         if "commit" in table:
             commits |= {str(c) for c in table["commit"].dropna().unique() if str(c)}
     wall = sum(float(i.get("wall_s", 0.0)) for i in meta["invocations"])
-    counts = {v: sum(r.verdict == v for r in results) for v in ("reproduced", "contradicted", "untestable")}
+    counts = ", ".join(f"{sum(r.verdict == v for r in results)} {v}" for v in VERDICTS)
     lines = [f"# Reproduction: {claims.title}", "",
              f"- commit of the runs: {', '.join(sorted(commits)) or meta.get('commit') or 'unknown'}"
              f" (report drawn at {git_commit() or 'unknown'})",
@@ -291,25 +293,23 @@ def write_report(folder: Path, claims_file: Path | None = None) -> tuple[Path, l
              f"- wall time: {wall / 60:.1f} min over {len(meta['invocations'])} invocation(s)"
              + (" — **--quick: 5 s trials, few per point: a smoke run, not a reproduction**"
                 if meta["quick"] else ""),
-             f"- verdicts: {counts['reproduced']} reproduced, {counts['contradicted']} contradicted, "
-             f"{counts['untestable']} untestable", "",
+             f"- **verdicts ({len(results)} claims): {counts}**; {len(claims.dropped)} dropped "
+             "(listed below)", "",
              "Commands run:", "", "```"]
     lines += [f"{i['argv']}    # {i['started']}, {i.get('wall_s', 0):.0f} s, --jobs {i.get('jobs')}"
               for i in meta["invocations"]]
     lines += ["```", "", "Equivalent per-run commands:", "", "```",
-              *equivalent_commands(meta, folder), "```", "",
-              "## Claims", "",
-              "Ours: median [IQR] and n of the trials the claim is judged on"
-              + (" (only trials that formed a gait, as the authors kept)" if claims.kind == "studies" else "")
-              + "; for rates, successes/trials per point. p: one-sided, in the claim's direction.", "",
-              "| id | figure | claim | paper | ours | statistic | p | verdict |",
-              "|---|---|---|---|---|---|---|---|"]
-    for r in results:
-        p = "—" if r.p != r.p else f"{r.p:.3g}"
-        verdict = f"**{r.verdict}**" + (f": {r.reason}" if r.reason else "")
-        lines.append("| " + " | ".join(_cell(x) for x in (r.claim.id, r.claim.figure, r.claim.claim,
-                                                            r.claim.paper, r.ours, r.statistic, p,
-                                                            verdict)) + " |")
+              *equivalent_commands(meta, folder), "```", "", "## Claims", "",
+              *_legend(claims), "",
+              "| id | figure | the paper says | we test | n | effect [95 % CI] | p | p adj | "
+              "verdict | ours |",
+              "|---|---|---|---|---|---|---|---|---|---|"]
+    lines += [_row(r) for r in results]
+    if claims.dropped:
+        lines += ["", "## Claims not judged", "",
+                  "| id | the paper says | why not |", "|---|---|---|"]
+        lines += [f"| {_cell(d['id'])} | “{_cell(d['paper'])}” | {_cell(d['reason'])} |"
+                  for d in claims.dropped]
     for spec in claims.beside:
         lines += ["", f"## {spec['title']}", "", *_beside(spec, tables)]
     lines += ["", "## Figures", ""]
@@ -319,6 +319,33 @@ def write_report(folder: Path, claims_file: Path | None = None) -> tuple[Path, l
     report = folder / "report.md"
     report.write_text("\n".join(lines) + "\n")
     return report, results
+
+
+def _legend(claims: ClaimsFile) -> list[str]:
+    """How to read the claims table."""
+    unit = ("the independent trial" if claims.kind == "studies" else
+            "the learner seed (its episodes averaged); identical evaluations counted once")
+    return [f"Replicate: {unit}. p: one-sided, in the claim's direction (for several parts, "
+            "the largest); p adj: Benjamini-Hochberg over the claims judged here, verdicts at "
+            f"alpha {claims.alpha:g}. *contradicted*: the opposite is significant; *not "
+            "reproduced*: neither, or a group the claim needs has too few replicates (a cell "
+            "that formed no gait fails); *untestable*: the paper states nothing testable here "
+            "(the reason is given). Ours: median [IQR] of each group, or successes/trials."]
+
+
+def _number(value: float) -> str:
+    return "—" if value != value else f"{value:.3g}"
+
+
+def _row(r: Result) -> str:
+    """One claims-table line."""
+    conflicts = (f" Cannot both hold with {', '.join(r.claim.conflicts)}." if r.claim.conflicts
+                 else "")
+    verdict = f"**{r.verdict}**" + (f": {r.reason}" if r.reason else "") + conflicts
+    cells = (r.claim.id, r.claim.figure, f"“{r.claim.paper}”", r.claim.claim,
+             r.test.n if r.test else "—", r.statistic, _number(r.p), _number(r.p_adjusted),
+             verdict, r.ours)
+    return "| " + " | ".join(_cell(x) for x in cells) + " |"
 
 
 def _beside(spec: dict, tables: dict) -> list[str]:

@@ -11,9 +11,12 @@ import re
 import subprocess
 import time
 from pathlib import Path
-from typing import Iterable
+from typing import TYPE_CHECKING, Iterable
 
 from cpgexp.resources import source_checkout
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 CORE_COLUMNS = [
     "study", "trial_key", "seed", "robot", "cpg", "feedback", "feedback_param", "scenario",
@@ -216,3 +219,10 @@ class TrialTable:
 
     def __exit__(self, *exc: object) -> None:
         self.close()
+
+
+def truthy(values: pd.Series) -> pd.Series:
+    """A boolean column read back from CSV (True, "True" or "true"): the one reading of it."""
+    if values.dtype == bool:
+        return values
+    return values.astype(str).str.strip().str.lower() == "true"

@@ -6,7 +6,7 @@ import pytest
 from omegaconf import OmegaConf
 from typer.testing import CliRunner
 
-from cpgexp.claims import Claim, ClaimsError, evaluate, load_claims
+from cpgexp.claims import Claim, ClaimsError, judge, load_claims, read_tables, verdicts
 from cpgexp.cli import app
 from cpgexp.resources import conf_dir
 
@@ -27,8 +27,13 @@ def claim(**kw) -> Claim:
 
 
 def compare(**kw) -> Claim:
-    return claim(test="compare", metric="convergence_time_s", a={"feedback": "pr"},
-                 b={"feedback": "pm"}, direction="less", **kw)
+    return claim(**{"test": "compare", "metric": "convergence_time_s", "a": {"feedback": "pr"},
+                    "b": {"feedback": "pm"}, "direction": "less", **kw})
+
+
+def evaluate(c: Claim, tables: dict, alpha: float = 0.05):
+    """One claim judged as a family of one (adjusted p = raw p)."""
+    return verdicts([c], [judge(c, tables, resamples=200)], alpha)[0]
 
 
 FAST, SLOW = list(np.linspace(0.5, 1.5, 10)), list(np.linspace(3.0, 5.0, 10))
@@ -37,22 +42,32 @@ FAST, SLOW = list(np.linspace(0.5, 1.5, 10)), list(np.linspace(3.0, 5.0, 10))
 def test_compare_reproduced_when_a_is_significantly_less():
     result = evaluate(compare(), {"t": situations(pm_t=SLOW, pr_t=FAST)})
     assert result.verdict == "reproduced" and result.p < 1e-3
-    assert result.statistic == "U = 0.0"  # every PR value below every PM value
+    assert result.test.n == "10 vs 10" and result.test.effect == pytest.approx(-3.0)
+    low, high = result.test.ci
+    assert low < -3.0 < high < 0  # the bootstrap CI of mean A - B
 
 
-def test_compare_contradicted_when_the_opposite_holds():
+def test_compare_contradicted_only_when_the_opposite_is_significant():
     result = evaluate(compare(), {"t": situations(pm_t=FAST, pr_t=SLOW)})
     assert result.verdict == "contradicted" and "opposite" in result.reason and result.p > 0.99
-
-
-def test_compare_contradicted_without_a_significant_difference():
     result = evaluate(compare(), {"t": situations(pm_t=FAST, pr_t=FAST)})
-    assert result.verdict == "contradicted" and "no significant difference" in result.reason
+    assert result.verdict == "not reproduced" and "neither" in result.reason
 
 
-def test_compare_untestable_below_n_and_says_why():
+def test_compare_with_several_groups_needs_every_pair():
+    table = pd.concat([situations(pm_t=SLOW, pr_t=FAST, scenario="normal"),
+                       situations(pm_t=SLOW, pr_t=SLOW, scenario="noise")])
+    c = compare(a=[{"feedback": "pr", "scenario": "normal"}, {"feedback": "pr", "scenario": "noise"}],
+                b={"feedback": "pm", "scenario": "normal"})
+    assert evaluate(c, {"t": table}).verdict == "not reproduced"
+    c.a = c.a[:1]
+    assert evaluate(c, {"t": table}).verdict == "reproduced"
+
+
+def test_a_cell_without_a_gait_fails_the_claim_and_says_why():
     result = evaluate(compare(n=11), {"t": situations(pm_t=SLOW, pr_t=FAST)})
-    assert result.verdict == "untestable" and "need 11" in result.reason
+    assert result.verdict == "not reproduced" and "need 11" in result.reason
+    assert "formed no gait" in result.reason
 
 
 def test_only_successful_trials_are_judged_by_default():
@@ -62,13 +77,49 @@ def test_only_successful_trials_are_judged_by_default():
     assert evaluate(compare(trials="defined"), {"t": table}).verdict == "contradicted"
 
 
-@pytest.mark.parametrize("low, high, verdict", [(0.9, 1.1, "reproduced"), (None, 0.9, "contradicted"),
-                                                (1.2, None, "contradicted")])
-def test_value_in_range(low, high, verdict):
+@pytest.mark.parametrize("low, high, verdict", [(0.5, 1.5, "reproduced"), (None, 2.0, "reproduced"),
+                                                (None, 0.5, "contradicted"),
+                                                (0.9, 1.1, "not reproduced")])
+def test_value_against_its_bounds(low, high, verdict):
     c = claim(test="value", metric="convergence_time_s", select={"feedback": "pr"}, low=low, high=high)
     result = evaluate(c, {"t": situations(pm_t=SLOW, pr_t=FAST)})
-    assert result.verdict == verdict and result.statistic == "mean = 1"
+    assert result.verdict == verdict and result.statistic.startswith("mean = 1 [")
     assert result.ours.startswith("1 [0.75, 1.25], n = 10")
+
+
+def test_a_missing_value_counts_as_a_failure_never_dropped():
+    """A learner seed with no plateau (None) sits on the wrong side of the bound."""
+    c = claim(test="value", metric="plateau", stat="median", high=20, n=5, trials="all")
+    good = pd.DataFrame({"plateau": [5, 6, 7, 8, 9]})
+    assert evaluate(c, {"t": good}).verdict == "reproduced"  # sign test: 5 of 5, p = 1/32
+    one_none = pd.DataFrame({"plateau": [5, 6, 7, 8, None]})
+    result = evaluate(c, {"t": one_none})
+    assert result.verdict == "not reproduced" and "1 missing" in result.reason
+
+
+def test_identical_evaluations_are_counted_once_and_seeds_are_the_replicates(tmp_path):
+    for seed, after in enumerate([1.5, 1.6, 1.7, 1.55, 1.65]):
+        folder = tmp_path / f"learn-seed{seed}"
+        folder.mkdir()
+        rows = [{"phase": "before", "seed": e, "distance_m": 0.1 * e} for e in range(10)]
+        rows += [{"phase": "after", "seed": e, "distance_m": after + 0.01 * e} for e in range(10)]
+        pd.DataFrame(rows).to_csv(folder / "evaluation.csv", index=False)
+    table = read_tables(tmp_path, {"t": "learn-seed*/evaluation.csv"})["t"]
+    assert (table["phase"] == "before").sum() == 10 and (table["phase"] == "after").sum() == 50
+    c = claim(test="compare", metric="distance_m", a={"phase": "after"}, b={"phase": "before"},
+              direction="greater", trials="all", unit="run")
+    result = evaluate(c, {"t": table})
+    assert result.test.n == "5 vs 10"  # one mean per seed against the one policy's episodes
+    assert result.verdict == "reproduced"
+
+
+def test_first_and_last_episodes_are_per_run():
+    curve = pd.DataFrame([{"run": r, "episode": e, "reward": e * (1 + r)}
+                          for r in range(5) for e in range(1, 21 + 5 * r)])
+    c = claim(test="compare", metric="reward", a={"episode": {"last": 3}},
+              b={"episode": {"first": 3}}, direction="greater", trials="all", unit="run")
+    result = evaluate(c, {"t": curve})
+    assert result.verdict == "reproduced" and result.test.n == "5 vs 5"
 
 
 def sweep(successes: dict) -> pd.DataFrame:
@@ -78,67 +129,99 @@ def sweep(successes: dict) -> pd.DataFrame:
 
 def test_rate_per_point_names_the_failing_point():
     c = claim(test="rate", per="feedback.gain", select={"feedback.gain": {"between": [0.1, 0.4]}},
-              min_rate=1.0, trials="all", n=15)
+              min_rate=1.0, null_rate=0.7, trials="all", n=15)
     table = sweep({0.0: 0, 0.12: 15, 0.36: 14, 0.6: 15})
     result = evaluate(c, {"t": table})
-    assert result.verdict == "contradicted" and result.reason.endswith("at 0.36")
+    assert result.verdict == "contradicted" and result.statistic.startswith("share at 0.36 = 0.933")
     assert result.ours == "0.12: 15/15; 0.36: 14/15"
-    c.min_rate = 0.9
+    c.min_rate = 0.9  # 14/15 is then not short of the claim, and beats 70 %
     assert evaluate(c, {"t": table}).verdict == "reproduced"
 
 
 def test_rate_outside_selects_the_complement_and_needs_n():
     c = claim(test="rate", per="feedback.gain", select={"feedback.gain": {"outside": [0.1, 0.4]}},
-              max_rate=0.0, trials="all", n=15)
+              max_rate=0.0, null_rate=0.3, trials="all", n=15)
     assert evaluate(c, {"t": sweep({0.0: 0, 0.12: 15, 0.6: 0})}).verdict == "reproduced"
     assert evaluate(c, {"t": sweep({0.0: 0, 0.6: 1})}).verdict == "contradicted"
     c.n = 16
-    assert evaluate(c, {"t": sweep({0.0: 0})}).verdict == "untestable"
+    assert evaluate(c, {"t": sweep({0.0: 0})}).verdict == "not reproduced"
 
 
-def test_extreme_finds_the_group_and_skips_thin_ones():
-    table = pd.concat([situations(pm_t=[2.0] * 5, pr_t=[], scenario="normal"),
-                       situations(pm_t=[1.0] * 5, pr_t=[], scenario="damage"),
+def test_extreme_needs_every_listed_group():
+    table = pd.concat([situations(pm_t=SLOW, pr_t=[], scenario="normal"),
+                       situations(pm_t=FAST, pr_t=[], scenario="damage"),
                        situations(pm_t=[0.1] * 2, pr_t=[], scenario="load")])
     c = claim(test="extreme", metric="convergence_time_s", per="scenario", expect="damage",
               extreme="min", select={"feedback": "pm"})
+    assert evaluate(c, {"t": table}).verdict == "reproduced"  # load has 2 trials (< n = 5)
+    c.groups = ["normal", "damage", "load"]  # ... but the paper names all of them
     result = evaluate(c, {"t": table})
-    assert result.verdict == "reproduced"  # load is faster but has only 2 trials (< n = 5)
-    c.expect = "normal"
+    assert result.verdict == "not reproduced" and "load: n = 2" in result.reason
+    c.groups, c.expect = None, "normal"
     assert evaluate(c, {"t": table}).verdict == "contradicted"
-    c.expect = "load"
-    assert evaluate(c, {"t": table}).verdict == "untestable"
 
 
-def test_correlation_sign():
+def test_extreme_of_the_spread():
+    table = pd.concat([situations(pm_t=list(np.linspace(1, 5, 12)), pr_t=[], scenario="noise"),
+                       situations(pm_t=list(np.linspace(2, 2.4, 12)), pr_t=[], scenario="normal")])
+    c = claim(test="extreme", metric="convergence_time_s", per="scenario", expect="noise",
+              extreme="max", stat="std", select={"feedback": "pm"})
+    assert evaluate(c, {"t": table}).verdict == "reproduced"
+
+
+def test_correlation_sign_over_trials_and_over_cells():
     x = np.arange(12.0)
-    table = pd.DataFrame({"success": True, "status": "ok", "converged": True,
+    table = pd.DataFrame({"success": True, "status": "ok", "converged": True, "cell": x // 2,
                           "phase_deviation": x, "cot": 10 - x})
-    c = claim(test="correlation", metric="phase_deviation", other="cot", direction="less", n=10)
+    c = claim(test="correlation", metric="phase_deviation", other="cot", direction="less", n=6)
     assert evaluate(c, {"t": table}).verdict == "reproduced"
     c.direction = "greater"
     assert evaluate(c, {"t": table}).verdict == "contradicted"
+    c.direction, c.per = "less", "cell"
+    result = evaluate(c, {"t": table})
+    assert result.verdict == "reproduced" and result.ours == "6 cells"
 
 
 def test_cv_metric_measures_the_spread_across_legs():
     legs = ["grf_RF", "grf_RH", "grf_LF", "grf_LH"]
-    even = [{"scenario": "normal", "success": True, **dict(zip(legs, [6.0, 6.1, 5.9, 6.0]))}] * 6
-    odd = [{"scenario": "damage", "success": True, **dict(zip(legs, [1.0, 9.0, 6.0, 8.0]))}] * 6
+    rng = np.random.default_rng(0)
+    even = [{"scenario": "normal", "success": True, **dict(zip(legs, 6 + 0.1 * rng.random(4)))}
+            for _ in range(6)]
+    odd = [{"scenario": "damage", "success": True, **dict(zip(legs, [1, 9, 6, 8] + rng.random(4)))}
+           for _ in range(6)]
     c = claim(test="compare", metric={"cv": legs}, a={"scenario": "damage"},
               b={"scenario": "normal"}, direction="greater")
     assert evaluate(c, {"t": pd.DataFrame(even + odd)}).verdict == "reproduced"
 
 
-def test_a_missing_column_or_table_is_untestable():
+def test_a_missing_column_or_table_is_not_reproduced():
     assert "not in table" in evaluate(claim(test="value", metric="nope", high=1.0),
                                       {"t": situations(FAST, FAST)}).reason
-    assert evaluate(compare(), {"t": pd.DataFrame()}).verdict == "untestable"
+    assert evaluate(compare(), {"t": pd.DataFrame()}).verdict == "not reproduced"
+
+
+def test_untestable_only_with_the_reason_written():
+    c = claim(test="value", metric="cot", high=0.9, untestable="a different quantity")
+    result = verdicts([c], [judge(c, {})], 0.05)[0]
+    assert result.verdict == "untestable" and result.reason == "a different quantity"
+
+
+def test_the_correction_runs_over_the_family():
+    c1 = claim(id="a", test="value", metric="x", high=0.0, trials="all")
+    c2 = claim(id="b", test="value", metric="x", low=0.0, trials="all")
+    table = pd.DataFrame({"x": [-0.9, -0.1, -0.5, -0.4, 0.05, -0.3]})
+    alone = verdicts([c1], [judge(c1, {"t": table})], 0.05)[0]
+    both = verdicts([c1, c2], [judge(c, {"t": table}) for c in (c1, c2)], 0.05)[0]
+    assert both.p == alone.p and both.p_adjusted > alone.p_adjusted
 
 
 @pytest.mark.parametrize("paper", ["pm_pr", "looper", "biped"])
-def test_the_shipped_claims_files_load(paper):
+def test_the_shipped_claims_files_load_and_quote_the_paper(paper):
     claims = load_claims(conf_dir() / "paper" / f"{paper}.yaml")
     assert claims.claims and {c.table for c in claims.claims} <= set(claims.tables)
+    assert all(len(c.paper) > 30 for c in claims.claims)  # a sentence, not a number
+    if claims.kind == "training":
+        assert claims.runs["learn"]["seeds"] == [0, 1, 2, 3, 4]  # pre-registered
 
 
 def test_pm_pr_covers_every_figure():
@@ -146,6 +229,7 @@ def test_pm_pr_covers_every_figure():
     figures = " ".join(c.figure for c in claims.claims)
     for fig in ("Fig. 4", "Fig. 5", "Fig. 7", "Fig. 8", "Fig. 9", "Fig. 10", "Fig. 11"):
         assert fig in figures
+    assert any(c.test == "rate" and "Fig. 7" in c.figure for c in claims.claims)
 
 
 @pytest.mark.parametrize("edit, words", [
@@ -153,6 +237,8 @@ def test_pm_pr_covers_every_figure():
     ({"table": "nope"}, "table='nope' is unknown"),
     ({"thresh": 1}, "unknown key(s) ['thresh']"),
     ({"min_rate": 1.5}, "min_rate=1.5 must lie in [0, 1]"),
+    ({"null_rate": 1.0}, "null_rate=1.0 must lie beyond the claimed rate"),
+    ({"conflicts": ["nope"]}, "conflicts names unknown claim(s) ['nope']"),
 ])
 def test_a_bad_claim_is_one_line_naming_it(tmp_path, edit, words):
     data = OmegaConf.to_container(OmegaConf.load(conf_dir() / "paper" / "pm_pr.yaml"))
@@ -169,7 +255,7 @@ def fake_reproduction(folder):
     """A reproduction folder with a synthetic situations table and no simulation."""
     folder.mkdir()
     (folder / "situations").mkdir()
-    table = situations(pm_t=[2.0, 2.5, 2.8, 2.9, 3.5, 2.2], pr_t=FAST)
+    table = situations(pm_t=[2.0, 2.1, 2.2, 2.3, 2.4, 2.2], pr_t=FAST)
     table.to_csv(folder / "situations" / "trials.csv", index=False)
     meta = {"paper": "pm-pr", "claims": "", "overrides": [], "trials": None, "quick": False,
             "commit": "", "plan": {"runs": {}, "quick": {}}, "invocations": []}
@@ -178,7 +264,7 @@ def fake_reproduction(folder):
 
 def verdict_of(report, claim_id):
     line = next(line for line in report.read_text().splitlines() if line.startswith(f"| {claim_id} |"))
-    return line.rsplit("|", 2)[-2].strip().split("**")[1]
+    return line.split("**")[1]
 
 
 def test_editing_a_threshold_changes_the_verdict_without_simulating(tmp_path):
@@ -186,10 +272,10 @@ def test_editing_a_threshold_changes_the_verdict_without_simulating(tmp_path):
     fake_reproduction(folder)
     result = runner.invoke(app, ["report", str(folder)])  # the shipped claims file
     assert result.exit_code == 0, result.output
-    assert verdict_of(folder / "report.md", "f7_pm_T_S1") == "reproduced"  # mean 2.65 < 3
+    assert verdict_of(folder / "report.md", "f7_pm_T_S1") == "reproduced"  # mean 2.2 < 3
     assert verdict_of(folder / "report.md", "f7_pr_faster_S1") == "reproduced"
     data = OmegaConf.to_container(OmegaConf.load(conf_dir() / "paper" / "pm_pr.yaml"))
-    next(c for c in data["claims"] if c["id"] == "f7_pm_T_S1")["high"] = 2.5
+    next(c for c in data["claims"] if c["id"] == "f7_pm_T_S1")["high"] = 1.5
     edited = tmp_path / "edited.yaml"
     edited.write_text(OmegaConf.to_yaml(OmegaConf.create(data)))
     before = (folder / "situations" / "trials.csv").read_bytes()

@@ -1,33 +1,36 @@
 # Makino et al., "Adaptive control of a looper-like robot based on the CPG-actor-critic
-# method": its learning claims (Figs. 3-4 and the text), tested over learner seeds by
-# `cpgexp reproduce looper`. The column names below are those `cpgexp train` writes today;
-# this file is the only place they and the thresholds live (schema: conf/paper/pm_pr.yaml).
+# method": its learning claims (Figs. 3-4 and the text), each with the paper's sentence
+# quoted, tested over learner seeds by `cpgexp reproduce looper`. The learner seeds are
+# pre-registered here (0-4, written 2026-12-15 before the runs they judge; never change
+# them after seeing results). The replicate is the learner seed (`unit: run`: one value per
+# seed); the "before" evaluation is one policy, identical across seeds, so its episodes are
+# counted once. A missing value (a None plateau) is a failure. Schema: conf/paper/pm_pr.yaml.
 paper: looper
 title: "Makino et al., looper-like robot, CPG-actor-critic (Figs. 3-4)"
 kind: training
 runs:
-  learn: {command: train, overrides: [robot=looper, learner=cpg_actor_critic], seeds: [0, 1, 2], done: params.json}
+  learn: {command: train, overrides: [robot=looper, learner=cpg_actor_critic], seeds: [0, 1, 2, 3, 4], done: params.json}
 tables:
   curve: "learn-seed*/learning_curve.csv"
   evaluation: "learn-seed*/evaluation.csv"
   summary: "learn-seed*/summary.json"
-defaults: {trials: all, n: 3, alpha: 0.05}
+alpha: 0.05
+defaults: {trials: all, n: 5, unit: run}
 claims:
   - id: l3_reward_rises
     figure: Fig. 3
-    claim: "the average reward per episode rises with learning (episodes 91-100 above 1-10, pooled over seeds)"
-    paper: "learning curve rises, then plateaus"
+    claim: "each seed's mean reward over its last 10 episodes is above that over its first 10 (per-seed means, seeds as replicates)"
+    paper: "Fig.4 shows the learning curve, indicating that appropriate control was achieved after about 10 training episodes."
     test: compare
     table: curve
     metric: mean_reward
-    a: {episode: {between: [91, 100]}}
-    b: {episode: {between: [1, 10]}}
+    a: {episode: {last: 10}}
+    b: {episode: {first: 10}}
     direction: greater
-    n: 10
   - id: l3_fast
     figure: Fig. 3
-    claim: "appropriate control is reached after about 10 episodes (smoothed reward at 90 % of its plateau)"
-    paper: "about 10 episodes (tested: median over seeds <= 20)"
+    claim: "the smoothed reward reaches 90 % of its plateau within 20 episodes (median over seeds; a seed whose curve does not rise has no plateau and fails)"
+    paper: "Fig.4 shows the learning curve, indicating that appropriate control was achieved after about 10 training episodes."
     test: value
     table: summary
     metric: episode_90pct_plateau
@@ -35,26 +38,16 @@ claims:
     high: 20
   - id: l4_faster_after
     figure: Fig. 4
-    claim: "after 100 episodes the robot moves forward much farther than before learning (same starts)"
-    paper: "after learning much faster forward"
+    claim: "after 100 episodes each seed's policy moves farther per evaluation episode than the initial policy (seed means against the initial policy's episodes, counted once)"
+    paper: "After learning in contrast, the robot became to move forward much faster."
     test: compare
     table: evaluation
     metric: distance_m
     a: {phase: after}
     b: {phase: before}
     direction: greater
-    n: 10
-  - id: l4_forward_after
-    figure: Fig. 4
-    claim: "after learning the robot moves forward (median distance of an evaluation episode > 0)"
-    paper: "moves forward"
-    test: value
-    table: evaluation
-    select: {phase: after}
-    metric: distance_m
-    stat: median
-    low: 0.0
-    n: 10
+dropped:
+  - {id: l4_forward_after, paper: "Before learning, the robot accidentally moved backward first, and then started to move forward slowly.", reason: "moving forward is what the initial policy does too (the paper's own words); what learning adds, moving much faster, is l4_faster_after"}
 figures:
   - {kind: curve, name: fig3_learning_curve, table: curve, x: episode, y: mean_reward, smooth: 30,
      title: "Fig. 3: average reward per episode, per learner seed"}

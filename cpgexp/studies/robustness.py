@@ -17,6 +17,7 @@ import numpy as np
 import pandas as pd
 
 from cpgexp.config import ConfigError
+from cpgexp.results import truthy
 
 MECHANISMS = "feedback=none,pm,pr,tegotae"
 # the swept key and its sizes per perturbation (or terrain) option
@@ -44,16 +45,12 @@ def robustness_grid(overrides: list[str]) -> list[str]:
     return grid + overrides
 
 
-def _truthy(values: pd.Series) -> pd.Series:
-    return values.astype(str).str.lower() == "true"
-
-
 def outcomes(trials: pd.DataFrame, target: str = "trot") -> pd.DataFrame:
     """The three per-trial criteria: `ok` (the row's success), `upright` (not fallen, moved
     forward) and `load_gait` (upright and the foot-force waves form the target gait,
     gait_load; immune to the CPG metric's orbit-centre guard and arccos bias)."""
     upright = (trials["status"] == "ok") & (pd.to_numeric(trials["forward_m"], errors="coerce") > 0)
-    return trials.assign(ok=_truthy(trials["success"]), upright=upright,
+    return trials.assign(ok=truthy(trials["success"]), upright=upright,
                          load_gait=upright & (trials["gait_load"] == target))
 
 
@@ -64,7 +61,7 @@ def per_size(trials: pd.DataFrame, target: str = "trot") -> pd.DataFrame:
     rows = []
     for (mechanism, size), g in t.groupby(["feedback", "perturbation_size"], sort=True):
         recovery = pd.to_numeric(g.get("recovery_s", pd.Series(dtype=float)), errors="coerce")
-        converged = g[_truthy(g["converged"])]["convergence_time_s"]
+        converged = g[truthy(g["converged"])]["convergence_time_s"]
         rows.append({"feedback": mechanism, "size": size, "n": len(g),
                      "success_rate": g["ok"].mean(), "upright_rate": g["upright"].mean(),
                      "load_gait_rate": g["load_gait"].mean(),
