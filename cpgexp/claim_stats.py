@@ -39,22 +39,23 @@ def _p(value: float) -> float:
 
 
 def bootstrap_ci(samples: tuple[np.ndarray, ...], statistic: Callable, resamples: int,
-                 seed: int, paired: bool = False) -> tuple[float, float]:
+                 seed: int, paired: bool = False, vectorized: bool = True) -> tuple[float, float]:
     """Percentile bootstrap CI (scipy.stats.bootstrap): percentile, not BCa, because tied or
-    constant samples (identical trials) make BCa undefined. resamples = 0: no CI."""
+    constant samples (identical trials) make BCa undefined. resamples = 0: no CI.
+    `statistic(*samples, axis=-1)` unless vectorized is False."""
     if resamples <= 0 or any(len(s) < 2 for s in samples):
         return (math.nan, math.nan)
     if all(np.ptp(s) == 0 for s in samples):
-        value = float(statistic(*samples))
+        value = float(statistic(*samples, axis=-1) if vectorized else statistic(*samples))
         return (value, value)
     result = stats.bootstrap(samples, statistic, n_resamples=resamples, paired=paired,
-                             vectorized=False, method="percentile", confidence_level=CI_LEVEL,
-                             random_state=np.random.default_rng(seed))
+                             vectorized=vectorized, method="percentile",
+                             confidence_level=CI_LEVEL, random_state=np.random.default_rng(seed))
     return (float(result.confidence_interval.low), float(result.confidence_interval.high))
 
 
-def _mean_difference(a: np.ndarray, b: np.ndarray) -> float:
-    return float(np.mean(a) - np.mean(b))
+def _mean_difference(a: np.ndarray, b: np.ndarray, axis: int = -1) -> np.ndarray:
+    return np.mean(a, axis=axis) - np.mean(b, axis=axis)
 
 
 def compare(pairs: list[tuple[np.ndarray, np.ndarray]], direction: str, resamples: int,
@@ -68,12 +69,16 @@ def compare(pairs: list[tuple[np.ndarray, np.ndarray]], direction: str, resample
         q = _p(stats.mannwhitneyu(a, b, alternative=other).pvalue)
         parts.append((p, q, a, b))
     p, _, a, b = max(parts, key=lambda part: part[0])
-    return Test(p, min(q for _, q, _, _ in parts), "mean A − B", _mean_difference(a, b),
+    return Test(p, min(q for _, q, _, _ in parts), "mean A − B", float(_mean_difference(a, b)),
                 bootstrap_ci((a, b), _mean_difference, resamples, seed), f"{len(a)} vs {len(b)}")
 
 
-STATISTICS: dict[str, Callable[[np.ndarray], float]] = {
-    "mean": np.mean, "median": np.median, "std": lambda x: np.std(x, ddof=1)}
+def _std(x: np.ndarray, axis: int = -1) -> np.ndarray:
+    return np.std(x, axis=axis, ddof=1)
+
+
+STATISTICS: dict[str, Callable[..., np.ndarray]] = {"mean": np.mean, "median": np.median,
+                                                    "std": _std}
 
 
 def _one_sample(values: np.ndarray, bound: float, alternative: str, stat: str) -> float:
@@ -105,7 +110,7 @@ def value(values: np.ndarray, low: float | None, high: float | None, stat: str,
     wrong_side = np.inf if high is not None else -np.inf
     filled = np.where(np.isnan(values), wrong_side, values)
     finite = filled[np.isfinite(filled)]
-    effect = float(STATISTICS[stat](filled)) if len(filled) else math.nan
+    effect = float(STATISTICS[stat](filled, axis=-1)) if len(filled) else math.nan
     ci = (bootstrap_ci((filled,), STATISTICS[stat], resamples, seed)
           if len(finite) == len(filled) else (math.nan, math.nan))
     missing = int(np.isnan(values).sum())
@@ -159,13 +164,14 @@ def extreme(named: np.ndarray, others: dict[str, np.ndarray], stat: str, smalles
             p = _p(stats.mannwhitneyu(named, values, alternative=direction).pvalue)
             q = _p(stats.mannwhitneyu(named, values, alternative=opposite).pvalue)
         parts.append((p, q, name, values))
-    closest = (min if smallest else max)(parts, key=lambda part: measure(part[3]))
+    closest = (min if smallest else max)(parts, key=lambda part: measure(part[3], axis=-1))
     rival = closest[3]
-    def difference(a: np.ndarray, b: np.ndarray) -> float:
-        return float(measure(a) - measure(b))
+
+    def difference(a: np.ndarray, b: np.ndarray, axis: int = -1) -> np.ndarray:
+        return measure(a, axis=axis) - measure(b, axis=axis)
 
     return Test(max(p for p, *_ in parts), min(q for _, q, *_ in parts),
-                f"{stat} − {stat} at {closest[2]}", difference(named, rival),
+                f"{stat} − {stat} at {closest[2]}", float(difference(named, rival)),
                 bootstrap_ci((named, rival), difference, resamples, seed),
                 f"{len(named)} vs {len(parts)} groups of {min(len(v) for v in others.values())}+")
 
@@ -182,7 +188,8 @@ def correlation(x: np.ndarray, y: np.ndarray, direction: str, resamples: int, se
     p = _p(stats.spearmanr(x, y, alternative=direction).pvalue)
     q = _p(stats.spearmanr(x, y, alternative=opposite).pvalue)
     return Test(p, q, "Spearman ρ", _rho(x, y),
-                bootstrap_ci((x, y), _rho, resamples, seed, paired=True), f"{len(x)}")
+                bootstrap_ci((x, y), _rho, resamples, seed, paired=True, vectorized=False),
+                f"{len(x)}")
 
 
 def adjust(p: list[float]) -> list[float]:

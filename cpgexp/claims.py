@@ -239,10 +239,18 @@ def read_tables(folder: Path, spec: dict) -> dict[str, pd.DataFrame]:
                      else _read_csv(file))
             if frame is not None:
                 parts.append(frame.assign(run=file.parent.name))
-        table = pd.concat(parts, ignore_index=True) if parts else pd.DataFrame()
-        same = [c for c in table.columns if c != "run"]
-        tables[name] = table.drop_duplicates(subset=same) if same else table
+        tables[name] = _once(pd.concat(parts, ignore_index=True) if parts else pd.DataFrame())
     return tables
+
+
+def _once(table: pd.DataFrame) -> pd.DataFrame:
+    """Drop the rows a later run folder repeats exactly from an earlier one (one policy
+    evaluated once per learner seed); rows repeated within a run are distinct trials."""
+    same = [c for c in table.columns if c != "run"]
+    if "run" not in table or not same:
+        return table
+    key = pd.util.hash_pandas_object(table[same], index=False)
+    return table[table["run"] == table["run"].groupby(key).transform("first")]
 
 
 def _read_csv(file: Path) -> pd.DataFrame | None:
@@ -520,6 +528,8 @@ def verdicts(claims: list[Claim], outcomes: list[Outcome], alpha: float) -> list
                       f"({qi:.3g}) is significant at {alpha:g}")
         if test is not None and test.detail:
             reason += f"; {test.detail}"
+        if claim.conflicts:
+            reason += f". Cannot both hold with {', '.join(claim.conflicts)}"
         results.append(Result(claim, verdict, outcome.ours, test, pi, qi, reason))
     return results
 

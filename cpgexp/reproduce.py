@@ -339,9 +339,7 @@ def _number(value: float) -> str:
 
 def _row(r: Result) -> str:
     """One claims-table line."""
-    conflicts = (f" Cannot both hold with {', '.join(r.claim.conflicts)}." if r.claim.conflicts
-                 else "")
-    verdict = f"**{r.verdict}**" + (f": {r.reason}" if r.reason else "") + conflicts
+    verdict = f"**{r.verdict}**" + (f": {r.reason}" if r.reason else "")
     cells = (r.claim.id, r.claim.figure, f"“{r.claim.paper}”", r.claim.claim,
              r.test.n if r.test else "—", r.statistic, _number(r.p), _number(r.p_adjusted),
              verdict, r.ours)

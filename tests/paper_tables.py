@@ -10,7 +10,7 @@ SITUATIONS = ("normal", "noise", "damage", "load")
 LEGS = ("grf_RF", "grf_RH", "grf_LF", "grf_LH")
 # (mean, sd) per mechanism and situation as Figs. 7-11 describe them: T [s], φ^s, COT, and
 # the relative spread of the legs' mean GRF (symmetric in S1-S2, asymmetric in S3-S4)
-T = {"pm": [(2.5, 0.25), (2.0, 0.6), (1.2, 0.05), (1.8, 0.2)],
+T = {"pm": [(2.5, 0.25), (2.0, 0.75), (1.2, 0.05), (1.8, 0.2)],
      "pr": [(1.0, 0.2), (4.0, 1.5), (0.8, 0.1), (1.0, 0.15)]}
 PHI_S = {"pm": [3.0, 2.5, 1.3, 1.35], "pr": [1.55, 1.2, 2.2, 2.1]}
 COT = {"pm": [0.6, 0.7, 1.4, 1.1], "pr": [0.8, 1.6, 1.0, 0.9]}
