@@ -351,7 +351,9 @@ def describe(values: np.ndarray) -> str:
 # --------------------------------------------------------------------------- judging
 @dataclass
 class Outcome:
-    """What one claim's rows gave: the test (None: a group too thin to test) and its words."""
+    """What one claim's rows gave: the test and its words. With a `reason` the claim cannot
+    be reproduced (a group it needs is too thin); a test on the groups there still lets
+    the opposite contradict it (S1 significantly slower than S2 whether or not S4 walked)."""
 
     test: Test | None
     ours: str
@@ -389,11 +391,10 @@ def judge_compare(claim: Claim, table: pd.DataFrame, resamples: int, seed: int) 
     b = {_label(s): (s, _group(claim, table, s)) for s in _groups_of(claim.b)}
     groups = {**{f"A {k}": v for k, (_, v) in a.items()}, **{f"B {k}": v for k, (_, v) in b.items()}}
     ours = "; ".join(f"{name}: {describe(v)}" for name, v in groups.items())
-    short = _too_few(claim, groups)
-    if short:
-        return Outcome(None, ours, short)
-    pairs = [(x, y) for _, x in a.values() for _, y in b.values()]
-    return Outcome(claim_stats.compare(pairs, claim.direction, resamples, seed), ours)
+    pairs = [(x, y) for _, x in a.values() for _, y in b.values()
+             if len(x) >= claim.n and len(y) >= claim.n]
+    test = claim_stats.compare(pairs, claim.direction, resamples, seed) if pairs else None
+    return Outcome(test, ours, _too_few(claim, groups))
 
 
 def judge_value(claim: Claim, table: pd.DataFrame, resamples: int, seed: int) -> Outcome:
@@ -437,13 +438,13 @@ def judge_extreme(claim: Claim, table: pd.DataFrame, resamples: int, seed: int) 
     wanted = [str(g) for g in claim.groups] if claim.groups else list(values)
     found = {g: values.get(g, np.array([])) for g in dict.fromkeys(wanted + [named])}
     ours = "; ".join(f"{g}: {describe(v)}" for g, v in found.items())
-    required = found if claim.groups else {named: found[named]}
-    short = _too_few(claim, required)
     rivals = {g: v for g, v in found.items() if g != named and len(v) >= claim.n}
-    if short or not rivals:
-        return Outcome(None, ours, short or f"no other group with n >= {claim.n}")
+    if len(found[named]) < claim.n or not rivals:
+        return Outcome(None, ours, _too_few(claim, {named: found[named]})
+                       or f"no other group with n >= {claim.n}")
     return Outcome(claim_stats.extreme(found[named], rivals, claim.stat, claim.extreme == "min",
-                                       resamples, seed), ours)
+                                       resamples, seed), ours,
+                   _too_few(claim, found) if claim.groups else "")
 
 
 def judge_correlation(claim: Claim, table: pd.DataFrame, resamples: int, seed: int) -> Outcome:
@@ -505,7 +506,8 @@ class Result:
 def verdicts(claims: list[Claim], outcomes: list[Outcome], alpha: float) -> list[Result]:
     """Benjamini-Hochberg over every judged claim, for the claim and for its opposite."""
     judged = [i for i, c in enumerate(claims) if c.untestable is None]
-    p = claim_stats.adjust([outcomes[i].test.p if outcomes[i].test else 1.0 for i in judged])
+    p = claim_stats.adjust([outcomes[i].test.p if outcomes[i].test and not outcomes[i].reason
+                            else 1.0 for i in judged])
     q = claim_stats.adjust([outcomes[i].test.p_opposite if outcomes[i].test else 1.0
                             for i in judged])
     adjusted = {i: (pi, qi) for i, pi, qi in zip(judged, p, q)}
@@ -516,10 +518,11 @@ def verdicts(claims: list[Claim], outcomes: list[Outcome], alpha: float) -> list
             continue
         pi, qi = adjusted[i]
         test = outcome.test
-        if test is None:
-            verdict, reason = "not reproduced", outcome.reason
-        elif qi < alpha:
+        if test is not None and qi < alpha:
             verdict, reason = "contradicted", f"the opposite holds (adjusted p {qi:.3g} < {alpha:g})"
+            reason += f"; {outcome.reason}" if outcome.reason else ""
+        elif outcome.reason:
+            verdict, reason = "not reproduced", outcome.reason
         elif pi < alpha:
             verdict, reason = "reproduced", f"adjusted p {pi:.3g} < {alpha:g}"
         else:

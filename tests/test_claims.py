@@ -161,6 +161,18 @@ def test_extreme_needs_every_listed_group():
     assert evaluate(c, {"t": table}).verdict == "contradicted"
 
 
+def test_a_missing_group_blocks_reproduced_but_not_contradicted():
+    table = pd.concat([situations(pm_t=SLOW, pr_t=[], scenario="normal"),
+                       situations(pm_t=FAST, pr_t=[], scenario="noise"),
+                       situations(pm_t=[0.1] * 2, pr_t=[], scenario="load")])
+    c = claim(test="extreme", metric="convergence_time_s", per="scenario", expect="noise",
+              extreme="max", select={"feedback": "pm"}, groups=["normal", "noise", "load"])
+    assert evaluate(c, {"t": table}).verdict == "contradicted"  # S1 is slower, whatever S4 does
+    c.expect = "normal"
+    result = evaluate(c, {"t": table})
+    assert result.verdict == "not reproduced" and "load: n = 2" in result.reason
+
+
 def test_extreme_of_the_spread():
     table = pd.concat([situations(pm_t=list(np.linspace(1, 5, 12)), pr_t=[], scenario="noise"),
                        situations(pm_t=list(np.linspace(2, 2.4, 12)), pr_t=[], scenario="normal")])
