@@ -340,7 +340,8 @@ def _number(value: float) -> str:
 def _row(r: Result) -> str:
     """One claims-table line."""
     verdict = f"**{r.verdict}**" + (f": {r.reason}" if r.reason else "")
-    cells = (r.claim.id, r.claim.figure, f"“{r.claim.paper}”", r.claim.claim,
+    tested = r.claim.claim + (f" (note: {r.claim.note})" if r.claim.note else "")
+    cells = (r.claim.id, r.claim.figure, f"“{r.claim.paper}”", tested,
              r.test.n if r.test else "—", r.statistic, _number(r.p), _number(r.p_adjusted),
              verdict, r.ours)
     return "| " + " | ".join(_cell(x) for x in cells) + " |"

@@ -86,6 +86,7 @@ claims:
     null_rate: 0.3
     trials: all
     n: 10
+    note: "Fig. 4 shows γ = 0.04 among the values that converge in some trials; this sentence puts it in the 0 % range"
   - id: f4_best_gain
     figure: Fig. 4
     claim: "γ = 0.36 converges faster than every other γ that forms a gait (mean T, successful trials)"
