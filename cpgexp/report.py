@@ -224,7 +224,7 @@ def phase_response_figure(curves: dict[str, tuple[np.ndarray, np.ndarray]], titl
 def _gait_trials(rows: pd.DataFrame) -> tuple[pd.DataFrame, str]:
     """The trials that formed a gait (as the paper plotted), or every upright trial when none
     did, so a figure still shows what happened; the second value says which."""
-    from cpgexp.results import truthy
+    from cpgexp.claims import truthy
 
     if "success" not in rows:
         return rows, "all runs"
@@ -238,7 +238,7 @@ def _gait_trials(rows: pd.DataFrame) -> tuple[pd.DataFrame, str]:
 def _paper_sweep(spec: dict, table: pd.DataFrame, path: Path) -> Path:
     """Fig. 4/5: success rate and mean ± std T of successful trials against the swept
     value, the paper's success ranges shaded and its stated points marked."""
-    from cpgexp.results import truthy
+    from cpgexp.claims import truthy
 
     x = spec["x"]
     data = table.assign(_x=pd.to_numeric(table[x], errors="coerce"))

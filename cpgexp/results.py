@@ -11,12 +11,9 @@ import re
 import subprocess
 import time
 from pathlib import Path
-from typing import TYPE_CHECKING, Iterable
+from typing import Iterable
 
 from cpgexp.resources import source_checkout
-
-if TYPE_CHECKING:
-    import pandas as pd
 
 CORE_COLUMNS = [
     "study", "trial_key", "seed", "robot", "cpg", "feedback", "feedback_param", "scenario",
@@ -219,10 +216,3 @@ class TrialTable:
 
     def __exit__(self, *exc: object) -> None:
         self.close()
-
-
-def truthy(values: pd.Series) -> pd.Series:
-    """A boolean column read back from CSV (True, "True" or "true"): the one reading of it."""
-    if values.dtype == bool:
-        return values
-    return values.astype(str).str.strip().str.lower() == "true"

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pandas as pd
 
-from cpgexp.results import truthy
+from cpgexp.claims import truthy as _truthy  # the one reading of a CSV boolean
 
 
 def _stats(values: pd.Series, prefix: str) -> dict:
@@ -25,7 +25,7 @@ def metric_rows(trials: pd.DataFrame, metric: str) -> pd.DataFrame:
     """The trials a metric is defined on: T and φ^s on converged trials (eq. 15-16 need the
     crossing), COT and speed on every trial that ran to the end upright (status ok)."""
     if metric in ("convergence_time_s", "phase_deviation"):
-        return trials[truthy(trials["converged"]) & (trials["status"] == "ok")]
+        return trials[_truthy(trials["converged"]) & (trials["status"] == "ok")]
     return trials[trials["status"] == "ok"]
 
 
@@ -37,11 +37,11 @@ def _per_group(trials: pd.DataFrame, swept: list[str]) -> pd.DataFrame:
     if "trial_key" in trials:  # sums in a fixed order: a byte-stable summary
         trials = trials.sort_values("trial_key")
     for key, group in trials.groupby(groups, dropna=False, sort=True):
-        success = truthy(group["success"])
+        success = _truthy(group["success"])
         row = dict(zip(groups, key if isinstance(key, tuple) else (key,)))
         row.update({"n": len(group), "n_success": int(success.sum()),
                     "success_rate": float(success.mean()),
-                    "n_converged": int(truthy(group["converged"]).sum()),
+                    "n_converged": int(_truthy(group["converged"]).sum()),
                     "n_fell": int((group["status"] == "fell").sum()),
                     "n_error": int(group["status"].isin(["error", "diverged"]).sum())})
         for metric, prefix in (("convergence_time_s", "T"), ("phase_deviation", "phase_deviation"),
