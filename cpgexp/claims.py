@@ -387,8 +387,8 @@ def _group(claim: Claim, table: pd.DataFrame, selector: dict, keep_missing: bool
 
 def _too_few(claim: Claim, groups: dict[str, np.ndarray]) -> str:
     short = [f"{name}: n = {len(v)}" for name, v in groups.items() if len(v) < claim.n]
-    return (f"too few {claim.trials} replicates ({'; '.join(short)}; need {claim.n}): a cell "
-            "that formed no gait fails the claim" if short else "")
+    return (f"too few {claim.trials} replicates ({'; '.join(short)}; need {claim.n}): a group "
+            "without them (a cell that formed no gait) fails the claim" if short else "")
 
 
 def judge_compare(claim: Claim, table: pd.DataFrame, resamples: int, seed: int) -> Outcome:
