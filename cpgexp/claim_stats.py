@@ -83,14 +83,15 @@ STATISTICS: dict[str, Callable[..., np.ndarray]] = {"mean": np.mean, "median": n
 
 def _one_sample(values: np.ndarray, bound: float, alternative: str, stat: str) -> float:
     """One-sided p that the mean (t-test) or the median (exact sign test) lies on the
-    `alternative` side of bound. A missing value (NaN) sits on the wrong side: a None
-    plateau or a never-walking seed is a failure, never dropped."""
+    `alternative` side of bound. Missing values arrive as ±inf on the claim's wrong side:
+    the sign test counts them against the claim (and for its opposite); a mean with one
+    has no test (p = 1)."""
     if stat == "median":  # exact sign test; ties with the bound carry no sign
         wins = np.sum(values < bound) if alternative == "less" else np.sum(values > bound)
-        trials = int(np.sum(values != bound))  # NaN != bound: a missing value is a loss
+        trials = int(np.sum(values != bound))
         return float(stats.binomtest(int(wins), trials, 0.5, alternative="greater").pvalue
                      ) if trials else 1.0
-    if np.isnan(values).any():
+    if not np.isfinite(values).all():
         return 1.0
     if np.ptp(values) == 0:  # identical replicates: only the side of the bound is known
         side = values[0] < bound if alternative == "less" else values[0] > bound
@@ -102,17 +103,17 @@ def value(values: np.ndarray, low: float | None, high: float | None, stat: str,
           resamples: int, seed: int) -> Test:
     """The mean (median) lies in [low, high] (either end may be open): one one-sided test per
     stated end, the claim's p the larger (both ends must hold: an equivalence test for
-    'about 6 s'), the opposite's the smaller (outside either end contradicts)."""
+    'about 6 s'), the opposite's the smaller (outside either end contradicts). A missing
+    value (NaN: a None plateau, a seed that never walked) is a failure, never dropped: it
+    sits beyond the claim's bound."""
+    filled = np.where(np.isnan(values), np.inf if high is not None else -np.inf, values)
     ends = [(b, side) for b, side in ((low, "greater"), (high, "less")) if b is not None]
     flip = {"greater": "less", "less": "greater"}
-    p = max(_one_sample(values, b, side, stat) for b, side in ends)
-    q = min(_one_sample(values, b, flip[side], stat) for b, side in ends)
-    wrong_side = np.inf if high is not None else -np.inf
-    filled = np.where(np.isnan(values), wrong_side, values)
-    finite = filled[np.isfinite(filled)]
+    p = max(_one_sample(filled, b, side, stat) for b, side in ends)
+    q = min(_one_sample(filled, b, flip[side], stat) for b, side in ends)
     effect = float(STATISTICS[stat](filled, axis=-1)) if len(filled) else math.nan
     ci = (bootstrap_ci((filled,), STATISTICS[stat], resamples, seed)
-          if len(finite) == len(filled) else (math.nan, math.nan))
+          if np.isfinite(filled).all() else (math.nan, math.nan))
     missing = int(np.isnan(values).sum())
     return Test(p, q, stat, effect, ci, f"{len(values)}",
                 f"{missing} missing, counted as failures" if missing else "")

@@ -95,6 +95,8 @@ def test_a_missing_value_counts_as_a_failure_never_dropped():
     one_none = pd.DataFrame({"plateau": [5, 6, 7, 8, None]})
     result = evaluate(c, {"t": one_none})
     assert result.verdict == "not reproduced" and "1 missing" in result.reason
+    never = pd.DataFrame({"plateau": [None] * 5})  # no seed's curve rose: the opposite holds
+    assert evaluate(c, {"t": never}).verdict == "contradicted"
 
 
 def test_identical_evaluations_are_counted_once_and_seeds_are_the_replicates(tmp_path):
