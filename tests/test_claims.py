@@ -288,6 +288,11 @@ def test_editing_a_threshold_changes_the_verdict_without_simulating(tmp_path):
     assert result.exit_code == 0, result.output
     assert verdict_of(folder / "report.md", "f7_pm_T_S1") == "reproduced"  # mean 2.2 < 3
     assert verdict_of(folder / "report.md", "f7_pr_faster_S1") == "reproduced"
+    report = (folder / "report.md").read_text()
+    assert "reproduced, 0 contradicted," in report and "| n | effect [95 % CI] | p | p adj |" in report
+    row = next(line for line in report.splitlines() if line.startswith("| f7_pm_T_S1 |"))
+    assert "“For the PM, the average phase convergence time is <3 s in all situations.”" in row
+    assert "mean = 2.2 [" in row  # the effect and its bootstrap CI
     data = OmegaConf.to_container(OmegaConf.load(conf_dir() / "paper" / "pm_pr.yaml"))
     next(c for c in data["claims"] if c["id"] == "f7_pm_T_S1")["high"] = 1.5
     edited = tmp_path / "edited.yaml"
