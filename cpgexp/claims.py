@@ -80,7 +80,7 @@ class Claim:
     null_rate: float | None = None     # ... and the rate a reproduced claim must beat
     expect: Any = None                 # extreme: the group the paper names
     extreme: str = "min"
-    groups: list | None = None         # extreme: the groups that must all be judged
+    groups: list | None = None         # extreme, rate: the groups that must all be judged
     column: str = "success"            # rate: the boolean column counted
     other: str | None = None           # correlation: the second column
     trials: str = "success"
@@ -419,6 +419,7 @@ def judge_rate(claim: Claim, table: pd.DataFrame, resamples: int, seed: int) -> 
     groups = ({"all": rows} if claim.per is None
               else {str(k): g for k, g in rows.groupby(claim.per, sort=True)})
     counts = {name: (int(truthy(g[claim.column]).sum()), len(g)) for name, g in groups.items()}
+    counts |= {str(g): (0, 0) for g in claim.groups or [] if str(g) not in counts}  # all named
     ours = "; ".join(f"{name}: {k}/{n}" if claim.per else f"{k}/{n}"
                      for name, (k, n) in counts.items()) or "n = 0"
     short = [name for name, (_, n) in counts.items() if n < claim.n]

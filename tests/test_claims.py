@@ -149,6 +149,16 @@ def test_rate_outside_selects_the_complement_and_needs_n():
     assert evaluate(c, {"t": sweep({0.0: 0})}).verdict == "not reproduced"
 
 
+def test_rate_needs_every_listed_group():
+    c = claim(test="rate", per="run", max_rate=0.2, null_rate=0.5, column="fell", trials="all",
+              groups=["s0", "s1", "s2"])
+    table = pd.DataFrame({"run": ["s0"] * 6 + ["s1"] * 6, "fell": False})
+    result = evaluate(c, {"t": table})  # s2 crashed: no rows, which fails the claim
+    assert result.verdict == "not reproduced" and "s2" in result.reason
+    c.groups = None
+    assert evaluate(c, {"t": table}).verdict == "reproduced"
+
+
 def test_extreme_needs_every_listed_group():
     table = pd.concat([situations(pm_t=SLOW, pr_t=[], scenario="normal"),
                        situations(pm_t=FAST, pr_t=[], scenario="damage"),

@@ -57,6 +57,7 @@ claims:
     table: evaluation
     select: {phase: after, model: analytic}
     per: run
+    groups: [learn-seed0, learn-seed1, learn-seed2, learn-seed3, learn-seed4]  # every pre-registered seed
     column: fell
     max_rate: 0.2
     null_rate: 0.5
