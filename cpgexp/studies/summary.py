@@ -7,6 +7,8 @@ import math
 import numpy as np
 import pandas as pd
 
+from cpgexp.claims import truthy as _truthy  # the one reading of a CSV boolean
+
 
 def _stats(values: pd.Series, prefix: str) -> dict:
     v = pd.to_numeric(values, errors="coerce").dropna()
@@ -17,10 +19,6 @@ def _stats(values: pd.Series, prefix: str) -> dict:
 
 
 GROUP_COLUMNS = ["feedback", "feedback_param", "scenario"]
-
-
-def _truthy(values: pd.Series) -> pd.Series:
-    return values.astype(str).str.lower() == "true"
 
 
 def metric_rows(trials: pd.DataFrame, metric: str) -> pd.DataFrame:
