@@ -129,8 +129,6 @@ def run(
     cfg = load_saved_config(config, overrides) if config is not None else load_config(overrides)
     if gui and cfg.sim.name != "pybullet":
         fail(f"--gui: sim={cfg.sim.name} has no window; valid with --gui: sim=pybullet")
-    if video is not None and cfg.sim.name != "pybullet":
-        fail(f"--video: sim={cfg.sim.name} has no camera yet; valid with --video: sim=pybullet")
     with refusals():
         check_trial_robot(cfg.to_dict(), "run")
         if video is None:
@@ -168,7 +166,7 @@ def record_trial(cfg: ExperimentConfig, out: Path | None, trace: bool, gui: bool
     from rich.progress import (BarColumn, MofNCompleteColumn, Progress, TextColumn,
                                TimeElapsedColumn, TimeRemainingColumn)
 
-    from cpgexp.video import TrialRecorder, frame_count
+    from cpgexp.video import TrialRecorder, VideoError, check_extra, frame_count
 
     sim = cfg.sim
     updates = sim.hold_updates + int(round(sim.duration_s * sim.control_hz))
@@ -176,6 +174,10 @@ def record_trial(cfg: ExperimentConfig, out: Path | None, trace: bool, gui: bool
     if not 0 <= start < updates:
         fail(f"--video-from {start_s:g}: valid: [0, {updates / sim.control_hz:g}) s, "
              "the trial's length with its hold")
+    try:
+        check_extra(video)
+    except VideoError as exc:
+        fail(str(exc))
     total = frame_count(updates - start, sim.control_hz, fps)
     progress = Progress(TextColumn(f"[bold]{video.name}"), BarColumn(), MofNCompleteColumn(),
                         TimeElapsedColumn(), TextColumn("ETA"), TimeRemainingColumn(),

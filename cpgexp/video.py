@@ -1,6 +1,7 @@
-"""Headless video of a trial: PyBullet camera images (EGL where the plugin loads, else the
-TinyRenderer) from a camera that follows the body, with an optional strip over the bottom
-of each frame showing the live gait diagram and the phase differences of eq. 11.
+"""Headless video of a trial: camera images from a camera that follows the body (PyBullet:
+EGL where the plugin loads, else the TinyRenderer; MuJoCo: mujoco.Renderer offscreen), with
+an optional strip over the bottom of each frame showing the live gait diagram and the phase
+differences of eq. 11.
 
 Encoding needs the optional extra `[video]` (imageio, imageio-ffmpeg): MP4 through
 ffmpeg's libx264, GIF through Pillow. A frame is taken at every control update that
@@ -50,6 +51,11 @@ def check_video(path: Path, fps: float) -> None:
         raise VideoError(f"--video-fps {fps:g} is out of range; valid: [1, 120]")
     if not path.parent.exists() and path.parent != Path(""):
         raise VideoError(f"--video {path}: folder {path.parent} does not exist")
+
+
+def check_extra(path: Path) -> None:
+    """Refuse a recording whose encoder is not installed (after the cheap checks, so a bad
+    value is named the same with and without the extra)."""
     try:
         import imageio  # noqa: F401
         if path.suffix.lower() == ".mp4":

@@ -1,5 +1,6 @@
 """The Gymnasium environments: the checker, seeded determinism, the CLI's trial at zero
-action, and what ends an episode."""
+action, what ends an episode, the conventions (render_fps, time limit, reward terms), the
+reward's ranking of walking over standing, cameras on both engines, and refusals."""
 
 from __future__ import annotations
 
@@ -10,6 +11,7 @@ from gymnasium.utils.env_checker import check_env
 
 from cpgexp.config import ConfigError, compose
 from cpgexp.envs import ENVS
+from cpgexp.envs.quadruped import HIP2_LIMIT, KNEE_LIMIT
 from cpgexp.quadruped.trial import simulate
 
 SHORT = {  # a short hold keeps the quadruped's resets cheap
@@ -70,7 +72,8 @@ def test_zero_action_is_the_cli_trial() -> None:
 
 
 def test_time_limit_truncates() -> None:
-    env = gym.make("cpgexp/QuadrupedCPG-v0", overrides=["sim.hold_updates=20", "sim.duration_s=0.5"])
+    env = gym.make("cpgexp/QuadrupedCPG-v0", overrides=["sim.hold_updates=20", "sim.duration_s=0.5"],
+                   max_episode_steps=30)
     try:
         env.reset(seed=0)
         ends = [env.step(np.zeros(8, dtype=np.float32))[2:4] for _ in range(30)]
@@ -95,5 +98,127 @@ def test_fall_terminates() -> None:
 def test_overrides_are_validated_like_the_cli() -> None:
     with pytest.raises(ConfigError, match="feedback.gain"):
         gym.make("cpgexp/QuadrupedCPG-v0", overrides=["feedback.gain=-1"])
-    with pytest.raises(ValueError, match="sim=mujoco has no camera"):
-        gym.make("cpgexp/QuadrupedCPG-v0", overrides=["sim=mujoco"], render_mode="rgb_array")
+    with pytest.raises(ConfigError, match="valid: a list of strings"):
+        gym.make("cpgexp/QuadrupedCPG-v0", overrides="feedback=pr")
+    with pytest.raises(ConfigError, match="runs robot=quadruped"):
+        gym.make("cpgexp/QuadrupedCPG-v0", overrides=["robot=looper"])
+    with pytest.raises(ConfigError, match="runs robot=looper"):
+        gym.make("cpgexp/Looper-v0", overrides=["robot=biped3"])
+
+
+@pytest.mark.parametrize("env_id, fps", [("cpgexp/QuadrupedCPG-v0", 60.0),
+                                         ("cpgexp/Looper-v0", 20.0), ("cpgexp/Biped3-v0", 100.0)])
+def test_render_fps_is_the_control_rate_and_the_time_limit_is_registered(env_id, fps) -> None:
+    env = gym.make(env_id, overrides=SHORT[env_id])
+    try:
+        assert env.metadata["render_fps"] == fps == 1.0 / env.unwrapped.dt
+        assert env.spec.max_episode_steps == env.unwrapped.max_steps > 0
+    finally:
+        env.close()
+    with pytest.warns(UserWarning, match="max_episode_steps=4800"):  # 40 s at 120 Hz
+        faster = gym.make("cpgexp/QuadrupedCPG-v0", overrides=["sim.control_hz=120"])
+    assert faster.metadata["render_fps"] == 120.0
+    faster.close()
+
+
+def test_non_finite_action_is_refused_and_does_not_poison_the_env() -> None:
+    overrides = ["sim.hold_updates=20", "sim.duration_s=1"]
+    zeros = np.zeros(8, dtype=np.float32)
+    envs = [gym.make("cpgexp/QuadrupedCPG-v0", overrides=overrides) for _ in range(2)]
+    try:
+        for env in envs:
+            env.reset(seed=1)
+        with pytest.raises(ValueError, match="not finite"):
+            envs[0].step(np.r_[np.nan, zeros[1:]])
+        with pytest.raises(ValueError, match="valid: shape"):
+            envs[0].step(zeros[:3])
+        for _ in range(5):
+            poked, clean = (env.step(zeros) for env in envs)
+        np.testing.assert_array_equal(poked[0], clean[0])
+        assert poked[1] == clean[1]
+    finally:
+        for env in envs:
+            env.close()
+
+
+def episode_return(env_id: str, engine: str, action) -> tuple[float, dict]:
+    """Return of one 10 s episode from seed 0 and the last step's info."""
+    env = gym.make(env_id, overrides=[f"sim={engine}", "sim.duration_s=10"], max_episode_steps=600)
+    try:
+        env.reset(seed=0)
+        total, done = 0.0, False
+        while not done:
+            _, reward, terminated, truncated, info = env.step(action(env.unwrapped))
+            assert reward == pytest.approx(info["reward_forward"] + info["reward_energy"])
+            total, done = total + reward, terminated or truncated
+        return total, info
+    finally:
+        env.close()
+
+
+@pytest.mark.parametrize("engine", ["pybullet", "mujoco"])
+def test_the_papers_gait_scores_above_standing_still(engine: str) -> None:
+    """Fixed before the runs: zero action (the paper's PM gait) must return more than holding
+    the standing pose in QuadrupedJoints-v0 (same reward), on both engines."""
+    limits = np.repeat([[HIP2_LIMIT], [KNEE_LIMIT]], 4, axis=1)
+    walking, _ = episode_return("cpgexp/QuadrupedCPG-v0", engine, lambda e: np.zeros(8, np.float32))
+    standing, info = episode_return("cpgexp/QuadrupedJoints-v0", engine,
+                                    lambda e: (e._world.locked_pose / limits).ravel())
+    assert abs(info["x_m"]) < 0.01  # the standing robot stood
+    assert walking > standing
+
+
+def test_joints_env_honours_the_terrain() -> None:
+    def first_steps(terrain: list[str]) -> np.ndarray:
+        env = gym.make("cpgexp/QuadrupedJoints-v0", overrides=["sim.hold_updates=20", *terrain])
+        try:
+            env.reset(seed=2)
+            assert env.unwrapped._world.terrain.name == (terrain[0][8:] if terrain else "flat")
+            return np.array([env.step(np.zeros(8, np.float32))[0] for _ in range(40)])
+        finally:
+            env.close()
+
+    flat = first_steps([])
+    rough = first_steps(["terrain=rough", "terrain.amplitude_m=0.02"])
+    assert not np.allclose(flat, rough)
+
+
+@pytest.mark.parametrize("engine", ["pybullet", "mujoco"])
+def test_rgb_array_on_both_engines_leaves_the_physics_alone(engine: str) -> None:
+    overrides = [f"sim={engine}", "sim.hold_updates=20"]
+    seen = gym.make("cpgexp/QuadrupedCPG-v0", overrides=overrides, render_mode="rgb_array",
+                    width=96, height=64)
+    blind = gym.make("cpgexp/QuadrupedCPG-v0", overrides=overrides)
+    try:
+        assert seen.reset(seed=0)[0].tolist() == blind.reset(seed=0)[0].tolist()
+        for _ in range(10):
+            frame = seen.render()
+            zeros = np.zeros(8, np.float32)
+            np.testing.assert_array_equal(seen.step(zeros)[0], blind.step(zeros)[0])
+        assert frame.shape == (64, 96, 3) and frame.dtype == np.uint8
+        assert frame.std() > 10  # an image, not a blank
+    finally:
+        seen.close()
+        blind.close()
+
+
+@pytest.mark.filterwarnings("ignore:FigureCanvasAgg is non-interactive")
+def test_human_mode_needs_a_display_and_shows_frames(monkeypatch) -> None:
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    monkeypatch.setattr("sys.platform", "linux")
+    with pytest.raises(ValueError, match="needs a display"):
+        gym.make("cpgexp/Looper-v0", render_mode="human")
+    import matplotlib
+    import matplotlib.pyplot as plt
+
+    matplotlib.use("Agg")  # a display that draws off screen
+    monkeypatch.setenv("DISPLAY", ":0")
+    env = gym.make("cpgexp/Looper-v0", render_mode="human", width=64, height=48)
+    try:
+        env.reset(seed=0)
+        assert env.render() is None
+        assert plt.get_fignums()
+    finally:
+        env.close()
+    assert not plt.get_fignums()

@@ -40,6 +40,18 @@ def test_mp4_has_the_frame_rate_and_count_and_leaves_the_row_unchanged(tmp_path)
     assert recorded == unrecorded
 
 
+def test_mujoco_records_a_readable_gif(tmp_path):
+    imageio = pytest.importorskip("imageio")
+    video = tmp_path / "t.gif"
+    result = runner.invoke(app, ["run", "--out", str(tmp_path / "rec"), "--video", str(video),
+                                 "--video-size", "96x64", "--video-fps", "10", *SHORT,
+                                 "sim=mujoco"])
+    assert result.exit_code == 0, result.output
+    frames = imageio.mimread(video)
+    assert len(frames) == frame_count(70, 60.0, 10.0)
+    assert frames[0].shape[:2] == (64, 96) and frames[-1].std() > 10
+
+
 def test_gif_without_overlay(tmp_path):
     imageio = pytest.importorskip("imageio")
     video = tmp_path / "t.gif"
@@ -57,7 +69,7 @@ def test_gif_without_overlay(tmp_path):
     (["--video", "t.mp4", "--video-size", "640"], "--video-size '640' is not WIDTHxHEIGHT"),
     (["--video", "t.mp4", "--video-fps", "0"], "--video-fps 0 is out of range"),
     (["--video", "t.mp4", "--video-from", "99"], "--video-from 99: valid: [0, 1.16667) s"),
-    (["--video", "t.mp4", "sim=mujoco"], "--video: sim=mujoco has no camera yet"),
+    (["--video", "t.mp4", "robot=looper"], "`cpgexp run` runs robot=quadruped only"),
 ])
 def test_bad_video_options_are_refused(tmp_path, args, message):
     out = tmp_path / "never"

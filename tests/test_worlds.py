@@ -13,7 +13,7 @@ from cpgexp.schema import Biped3Config, LooperConfig
 
 def quadruped():
     cfg = compose(["sim.hold_updates=5", "sim.release_jitter_m=0.01", "scenario=load"])
-    world = Quadruped(cfg.robot, cfg.scenario, cfg.sim)
+    world = Quadruped.from_config(cfg)
     return world, lambda k: world.locked_pose + 0.2 * np.sin(0.3 * k)
 
 

@@ -13,6 +13,12 @@ import os
 import sys
 from typing import Iterator
 
+# MuJoCo picks its OpenGL platform when it is imported: without a display GLFW cannot open a
+# context, so headless Linux renders through EGL (a user's MUJOCO_GL is kept)
+if sys.platform.startswith("linux") and not (os.environ.get("DISPLAY")
+                                             or os.environ.get("WAYLAND_DISPLAY")):
+    os.environ.setdefault("MUJOCO_GL", "egl")
+
 
 @contextlib.contextmanager
 def silenced_stdio() -> Iterator[None]:

@@ -36,6 +36,7 @@ what PyBullet does with the same config (measured; docs/engines.md):
 from __future__ import annotations
 
 import math
+from xml.etree import ElementTree
 
 import mujoco
 import numpy as np
@@ -140,6 +141,80 @@ def build_model(robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig
     return spec.compile()
 
 
+def build_view_model(robot: QuadrupedConfig, scenario: ScenarioConfig, ground: Ground | None,
+                     late_payload=None) -> mujoco.MjModel:
+    """A model to draw the physics model's state with and nothing else: the URDF's shapes
+    in its colours (the physics model drops those that never touch the floor), the same
+    joints in the same order (so a qpos copies over), the ground with a checker to read
+    speed and drift by, the payloads, a sky and lights. Never stepped: no physics changes."""
+    urdf = resolve_path(robot.urdf)
+    spec = mujoco.MjSpec.from_file(str(urdf))
+    spec.compiler.fusestatic = False
+    spec.compiler.discardvisual = False  # else the floor's material and textures are dropped
+    for geom in spec.geoms:  # the contact shapes to a hidden group: the URDF's visuals show
+        geom.group = 3
+    _add_urdf_visuals(spec, urdf)
+    spec.body("base").add_freejoint(name="root")
+    spec.add_texture(name="checker", type=mujoco.mjtTexture.mjTEXTURE_2D,
+                     builtin=mujoco.mjtBuiltin.mjBUILTIN_CHECKER, width=64, height=64,
+                     rgb1=[0.92, 0.92, 0.9], rgb2=[0.68, 0.76, 0.88])
+    spec.add_texture(name="sky", type=mujoco.mjtTexture.mjTEXTURE_SKYBOX,
+                     builtin=mujoco.mjtBuiltin.mjBUILTIN_GRADIENT, width=64, height=64,
+                     rgb1=[0.7, 0.8, 0.92], rgb2=[1.0, 1.0, 1.0])
+    material = spec.add_material(name="ground", texrepeat=[10.0, 10.0], texuniform=True)
+    material.textures[mujoco.mjtTextureRole.mjTEXROLE_RGB] = "checker"
+    if ground is not None and ground.heightfield is not None:
+        floor = _add_heightfield(spec, ground.heightfield, 1.0)
+    else:
+        floor = spec.worldbody.add_geom(type=mujoco.mjtGeom.mjGEOM_PLANE, size=[0, 0, 1])
+    floor.material = "ground"
+    base = spec.body("base")
+    boxes = []
+    if scenario.payload_kg > 0:
+        boxes.append(([scenario.payload_offset_x_m, 0.0,
+                       BODY_HALF_HEIGHT_M + PAYLOAD_SIZE_M[2] / 2], PAYLOAD_SIZE_M))
+    if late_payload is not None:
+        boxes.append((list(late_payload.centre_m), np.array(late_payload.size_m)))
+    for centre, size in boxes:
+        base.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, pos=centre, size=(size / 2).tolist(),
+                      rgba=[0.8, 0.45, 0.1, 1.0], contype=0, conaffinity=0)
+    spec.worldbody.add_light(pos=[0.0, 0.0, 4.0], dir=[0.0, 0.0, -1.0], type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL,
+                             diffuse=[0.5] * 3, castshadow=False)
+    spec.visual.headlight.diffuse = [0.5] * 3
+    spec.visual.headlight.ambient = [0.35] * 3
+    return spec.compile()
+
+
+URDF_SHAPES = {"box": (mujoco.mjtGeom.mjGEOM_BOX, lambda e: [float(v) / 2 for v in e.get("size").split()]),
+               "cylinder": (mujoco.mjtGeom.mjGEOM_CYLINDER,
+                            lambda e: [float(e.get("radius")), float(e.get("length")) / 2, 0.0]),
+               "sphere": (mujoco.mjtGeom.mjGEOM_SPHERE, lambda e: [float(e.get("radius")), 0.0, 0.0])}
+
+
+def _add_urdf_visuals(spec: mujoco.MjSpec, urdf) -> None:
+    """Each <visual> box, cylinder or sphere of the URDF as a drawing-only geom of its link,
+    at its origin and in its material's colour (MuJoCo's URDF compiler reads only <collision>)."""
+    root = ElementTree.parse(urdf).getroot()
+    colours = {m.get("name"): m.find("color").get("rgba") for m in root.iter("material")
+               if m.find("color") is not None}
+    for link in root.iter("link"):
+        for visual in link.findall("visual"):
+            shape = next((e for e in visual.find("geometry") if e.tag in URDF_SHAPES), None)
+            if shape is None:
+                continue
+            kind, size = URDF_SHAPES[shape.tag]
+            origin = visual.find("origin")
+            xyz = [float(v) for v in (origin.get("xyz", "0 0 0") if origin is not None else "0 0 0").split()]
+            rpy = [float(v) for v in (origin.get("rpy", "0 0 0") if origin is not None else "0 0 0").split()]
+            material = visual.find("material")
+            rgba = colours.get(material.get("name") if material is not None else None, "0.5 0.5 0.5 1")
+            quat = np.zeros(4)
+            mujoco.mju_euler2Quat(quat, np.array(rpy), "XYZ")  # URDF: fixed-axis roll, pitch, yaw
+            spec.body(link.get("name")).add_geom(type=kind, size=size(shape), pos=xyz, quat=quat.tolist(),
+                                                 rgba=[float(v) for v in rgba.split()],
+                                                 contype=0, conaffinity=0, group=1)
+
+
 def _add_heightfield(spec: mujoco.MjSpec, field, mu: float):
     """The terrain as an hfield geom: MuJoCo's elevation is data in [0, 1] times size[2]
     above the geom, rows along y and x varying fastest, as the Heightfield stores it."""
@@ -178,10 +253,10 @@ class MujocoQuadrupedWorld:
                  late_payload=None) -> None:
         if gui:
             raise ValueError("sim=mujoco has no --gui window; use sim=pybullet for it")
-        if render:
-            raise ValueError("sim=mujoco has no camera yet; record or render with sim=pybullet")
         self.robot_cfg, self.scenario, self.sim = robot, scenario, sim
         self.model = build_model(robot, scenario, sim, ground, late_payload)
+        self._view = (robot, scenario, ground, late_payload)  # what render() draws
+        self._renderer: mujoco.Renderer | None = None
         self.data = mujoco.MjData(self.model)
         m = self.model
         names = [f"{leg}_{j}" for leg in LEGS for j in JOINTS_PER_LEG]
@@ -325,7 +400,36 @@ class MujocoQuadrupedWorld:
         mujoco.mj_forward(m, d)
         return depth
 
+    def render(self, width: int, height: int) -> np.ndarray:
+        """A camera image (height, width, 3) uint8 that follows the body from behind and to
+        the right, looking down, as the PyBullet world's does (mujoco.Renderer, offscreen)."""
+        renderer = self._renderer
+        if renderer is None or (renderer.width, renderer.height) != (width, height):
+            if renderer is None:
+                self._view_model = build_view_model(*self._view)
+                self._view_data = mujoco.MjData(self._view_model)
+            else:
+                renderer.close()
+            visual = self._view_model.vis.global_
+            visual.offwidth, visual.offheight = max(visual.offwidth, width), max(visual.offheight, height)
+            try:
+                renderer = self._renderer = mujoco.Renderer(self._view_model, height, width)
+            except Exception as exc:  # no OpenGL platform: one line, not a driver traceback
+                raise RuntimeError(f"sim=mujoco cannot render: {' '.join(str(exc).split())} "
+                                   "(set MUJOCO_GL=egl or osmesa on a headless machine)") from None
+            self._camera = mujoco.MjvCamera()
+            self._camera.distance, self._camera.azimuth, self._camera.elevation = 0.75, 130.0, -22.0
+        view = self._view_data
+        view.qpos[:] = self.data.qpos
+        mujoco.mj_kinematics(self._view_model, view)
+        self._camera.lookat[:] = [view.qpos[0], view.qpos[1], 0.05]
+        renderer.update_scene(view, self._camera)
+        return renderer.render()
+
     def close(self) -> None:
+        if self._renderer is not None:
+            self._renderer.close()
+            self._renderer = None
         self.model = self.data = None
 
 

@@ -20,17 +20,19 @@ import math
 import numpy as np
 
 from cpgexp.biped3.world import PyBulletBiped3, make_biped3
-from cpgexp.envs import CpgexpEnv, box
+from cpgexp.envs import CpgexpEnv, biped_step_bound, box
 
 RATE_BOUND_RAD_S = 30.0
 
 
 class Biped3Env(CpgexpEnv):
+    env_id = "cpgexp/Biped3-v0"
     robot = "biped3"
 
     def __init__(self, overrides: list[str] | tuple[str, ...] = (),
                  render_mode: str | None = None, width: int = 640, height: int = 480) -> None:
         super().__init__(overrides, render_mode, width, height)
+        self._set_rate(1.0 / self.cfg.robot.control_hz, biped_step_bound(self.cfg.robot))
         self.action_space = box(np.full(2, -1.0), np.full(2, 1.0))
         high = [math.pi] * 3 + [RATE_BOUND_RAD_S] * 3
         self.observation_space = box([-h for h in high], high)
@@ -47,16 +49,16 @@ class Biped3Env(CpgexpEnv):
 
     def step(self, action: np.ndarray):
         robot, cfg = self._robot, self.cfg.robot
-        obs = robot.step(cfg.torque_limit_nm * np.asarray(action, dtype=float))
+        obs = robot.step(cfg.torque_limit_nm * self._action(action))
         fell = robot.fallen
-        reward = -1.0 if fell else 1.0 - (obs.state[2] / cfg.fall_torso_rad) ** 2
+        terms = {"reward_upright": 0.0 if fell else 1.0 - (obs.state[2] / cfg.fall_torso_rad) ** 2,
+                 "reward_fall": -1.0 if fell else 0.0}
         truncated = robot.steps >= cfg.max_steps and not fell
-        info = {"impact": obs.impact, "steps": robot.steps, "stance_foot_x_m": robot.stance_foot_x}
-        return self._observe_clipped(obs.state), float(reward), fell, truncated, info
+        info = {**terms, "impact": obs.impact, "steps": robot.steps,
+                "stance_foot_x_m": robot.stance_foot_x}
+        return self._observe_clipped(obs.state), float(sum(terms.values())), fell, truncated, info
 
-    def render(self) -> np.ndarray | None:
-        if self.render_mode != "rgb_array":
-            return None
+    def _frame(self) -> np.ndarray:
         if self._viewer is not self._robot:  # the analytic state, posed on the twin
             self._viewer.reset(state=self._robot.state)
         return self._viewer.render(self.width, self.height)
@@ -65,3 +67,4 @@ class Biped3Env(CpgexpEnv):
         self._robot.close()
         if self._viewer is not None:
             self._viewer.close()
+        super().close()

@@ -26,11 +26,14 @@ STRETCH_BOUND_M, RATE_BOUND_MPS = 0.2, 2.0
 
 
 class LooperEnv(CpgexpEnv):
+    env_id = "cpgexp/Looper-v0"
     robot = "looper"
 
     def __init__(self, overrides: list[str] | tuple[str, ...] = (),
                  render_mode: str | None = None, width: int = 640, height: int = 480) -> None:
         super().__init__(overrides, render_mode, width, height)
+        robot = self.cfg.robot
+        self._set_rate(robot.control_dt, round(robot.episode_s * robot.control_hz))
         self.action_space = box(np.full(3, -1.0), np.full(3, 1.0))
         self.observation_space = box([-1.0] * 6 + [-STRETCH_BOUND_M] + [-RATE_BOUND_MPS] * 2,
                                      [1.0] * 6 + [STRETCH_BOUND_M] + [RATE_BOUND_MPS] * 2)
@@ -54,18 +57,17 @@ class LooperEnv(CpgexpEnv):
         return self._observation(world_obs), {"seed": episode_seed}
 
     def step(self, action: np.ndarray):
-        states = self._oscillators.step(np.asarray(action, dtype=float))
+        states = self._oscillators.step(self._action(action))
         world_obs = self._world.step(actuator_commands(states))
         x = float(world_obs.xyz[0, 0])
         reward = (x - self._x) / self.cfg.robot.control_dt
         self._x = x
-        info = {"x1_m": x, "time_s": world_obs.time_s}
+        info = {"reward_forward": reward, "x1_m": x, "time_s": world_obs.time_s}
         return self._observation(world_obs), reward, False, bool(world_obs.truncated), info
 
-    def render(self) -> np.ndarray | None:
-        if self.render_mode != "rgb_array":
-            return None
+    def _frame(self) -> np.ndarray:
         return self._world.render(self.width, self.height)
 
     def close(self) -> None:
         self._world.close()
+        super().close()

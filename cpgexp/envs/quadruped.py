@@ -6,10 +6,13 @@ Both run the paper's protocol inside reset(): the body is held in the air for
 after the release. An episode is truncated after `sim.duration_s` and terminated by a fall
 (the rule of docs/metrics.md: body below half its standing height or tipped beyond 60°).
 
-Reward per update: the body's forward velocity minus `energy_weight` times the mechanical
-power Σ|τ·ω| over m·g (m the total mass), both in m/s. Summed and multiplied by the control
-period over an episode it is d − E/(m g) = d (1 − COT) for energy_weight 1: the cost of
-transport of eq. 17 in the reward's own units.
+Reward per update, in m/s, as two terms in `info` (like Ant-v5's): `reward_forward`, the
+body's forward velocity, plus `reward_energy`, minus `energy_weight` times the mechanical
+power Σ|τ·ω| over m·g (m the total mass). Summed and multiplied by the control period over
+an episode it is d − w·E/(m g) = d (1 − w·COT), COT the cost of transport of eq. 17. With
+the default w = 0.25 any gait with COT < 4 earns more than standing still, which earns
+about −w·E_hold/(m g) ≈ 0; the paper's gaits have COT ≈ 0.5-2 (w = 1 makes most of them
+lose to standing).
 """
 
 from __future__ import annotations
@@ -32,6 +35,7 @@ MODULATION_SCALE = 0.5  # f(n) of a unit action of QuadrupedCPG-v0: PM's term at
 GRF_BOUND = 5.0  # sensed GRF per leg, in body weights
 JOINT_RATE_BOUND = 50.0  # rad/s, well above the servo's no-load speed
 HIP2_LIMIT, KNEE_LIMIT = 1.57, 2.4  # rad, the URDF's joint limits
+ENERGY_WEIGHT = 0.25  # w of the reward: walking beats standing for any COT < 1/w
 
 
 class _QuadrupedEnv(CpgexpEnv):
@@ -40,17 +44,13 @@ class _QuadrupedEnv(CpgexpEnv):
 
     def __init__(self, overrides: list[str] | tuple[str, ...] = (),
                  render_mode: str | None = None, width: int = 640, height: int = 480,
-                 energy_weight: float = 1.0) -> None:
+                 energy_weight: float = ENERGY_WEIGHT) -> None:
         super().__init__(overrides, render_mode, width, height)
-        if render_mode is not None and self.cfg.sim.name != "pybullet":
-            raise ValueError(f"render_mode={render_mode!r}: sim={self.cfg.sim.name} has no "
-                             "camera yet; valid with a render mode: sim=pybullet")
         if not math.isfinite(energy_weight) or energy_weight < 0:
             raise ValueError(f"energy_weight={energy_weight!r}; valid: a finite number >= 0")
         self.energy_weight = float(energy_weight)
         sim = self.cfg.sim
-        self.dt = 1.0 / sim.control_hz
-        self.max_steps = int(round(sim.duration_s * sim.control_hz))
+        self._set_rate(1.0 / sim.control_hz, round(sim.duration_s * sim.control_hz))
         self._world: Quadruped | None = None
         self._steps = 0
 
@@ -71,22 +71,21 @@ class _QuadrupedEnv(CpgexpEnv):
         speed = (obs.base_position[0] - x_before) / self.dt
         power = float(mechanical_power(obs.joint_torque, obs.joint_velocity))
         energy = power / (self._world.total_mass * GRAVITY)
-        reward = float(speed - self.energy_weight * energy)
+        terms = {"reward_forward": float(speed), "reward_energy": -self.energy_weight * energy}
         fell = is_fallen(obs.base_position[2], obs.base_rpy, self._world.standing_height)
-        info = {"forward_velocity_mps": float(speed), "power_w": power,
+        info = {**terms, "forward_velocity_mps": float(speed), "power_w": power,
                 "x_m": float(obs.base_position[0])}
-        return reward, fell, self._steps >= self.max_steps and not fell, info
+        return sum(terms.values()), fell, self._steps >= self.max_steps and not fell, info
 
-    def render(self) -> np.ndarray | None:
-        if self.render_mode != "rgb_array" or self._world is None:
-            return None
-        return self._world.render(self.width, self.height)
+    def _frame(self) -> np.ndarray | None:
+        return None if self._world is None else self._world.render(self.width, self.height)
 
     def _close_world(self) -> None:
         raise NotImplementedError
 
     def close(self) -> None:
         self._close_world()
+        super().close()
 
 
 class QuadrupedCPGEnv(_QuadrupedEnv):
@@ -99,9 +98,11 @@ class QuadrupedCPGEnv(_QuadrupedEnv):
     over m·g (the filtered signal the feedback sees), joint angles and rates (12 + 12,
     leg-major hip1, hip2, knee), body roll, pitch and yaw."""
 
+    env_id = "cpgexp/QuadrupedCPG-v0"
+
     def __init__(self, overrides: list[str] | tuple[str, ...] = (),
                  render_mode: str | None = None, width: int = 640, height: int = 480,
-                 energy_weight: float = 1.0) -> None:
+                 energy_weight: float = ENERGY_WEIGHT) -> None:
         super().__init__(overrides, render_mode, width, height, energy_weight)
         self.action_space = box(np.full(8, -1.0), np.full(8, 1.0))
         low, high = self._joint_bounds()
@@ -125,7 +126,7 @@ class QuadrupedCPGEnv(_QuadrupedEnv):
         return self._observation(obs, sensed), {"seed": episode_seed}
 
     def step(self, action: np.ndarray):
-        modulation = MODULATION_SCALE * np.asarray(action, dtype=float).reshape(2, len(LEGS))
+        modulation = MODULATION_SCALE * self._action(action).reshape(2, len(LEGS))
         x_before = float(self._trial.observation.base_position[0])
         _, obs, sensed = self._trial.step(modulation)
         reward, terminated, truncated, info = self._outcome(obs, x_before)
@@ -146,9 +147,11 @@ class QuadrupedJointsEnv(_QuadrupedEnv):
     leg-major hip1, hip2, knee), body roll, pitch and yaw. The hold keeps the motor map's
     offsets (the pose a CPG at the origin would command)."""
 
+    env_id = "cpgexp/QuadrupedJoints-v0"
+
     def __init__(self, overrides: list[str] | tuple[str, ...] = (),
                  render_mode: str | None = None, width: int = 640, height: int = 480,
-                 energy_weight: float = 1.0) -> None:
+                 energy_weight: float = ENERGY_WEIGHT) -> None:
         super().__init__(overrides, render_mode, width, height, energy_weight)
         self._limits = np.repeat([[HIP2_LIMIT], [KNEE_LIMIT]], len(LEGS), axis=1)
         self.action_space = box(np.full(8, -1.0), np.full(8, 1.0))
@@ -157,9 +160,8 @@ class QuadrupedJointsEnv(_QuadrupedEnv):
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         episode_seed = self._episode_seed(seed)
         self._close_world()
-        cfg = self.cfg
-        self._world = world = Quadruped(cfg.robot, cfg.scenario, cfg.sim,
-                                        render=self.render_mode is not None)
+        cfg = dataclasses.replace(self.cfg, seed=episode_seed)  # terrain, pushes as the trial's
+        self._world = world = Quadruped.from_config(cfg, render=self.render_mode is not None)
         self._body_weight_n = world.robot_mass * GRAVITY
         rng = np.random.default_rng(episode_seed)
         self._sensor = GrfSensor(cfg.scenario, self._body_weight_n, rng, cfg.robot.grf_filter)
@@ -172,7 +174,7 @@ class QuadrupedJointsEnv(_QuadrupedEnv):
         return self._observe_clipped(self._joint_observation(obs, sensed)), {"seed": episode_seed}
 
     def step(self, action: np.ndarray):
-        targets = self._limits * np.asarray(action, dtype=float).reshape(2, len(LEGS))
+        targets = self._limits * self._action(action).reshape(2, len(LEGS))
         x_before = float(self._last.base_position[0])
         self._last = obs = self._world.step(targets)
         sensed = self._sensor(obs.grf)

@@ -108,9 +108,7 @@ class QuadrupedTrial:
         rng = np.random.default_rng(cfg.seed)
         sim = cfg.sim
         self.cpg = make_cpg(cfg, rng)
-        self.world = world = Quadruped(cfg.robot, cfg.scenario, sim, gui=gui, render=render,
-                                       perturbation=cfg.perturbation, terrain=cfg.terrain,
-                                       seed=cfg.seed)
+        self.world = world = Quadruped.from_config(cfg, gui=gui, render=render)
         try:
             self.motor_map = world.motor_map
             self.body_weight_n = world.robot_mass * GRAVITY

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from cpgexp.config import ExperimentConfig
 from cpgexp.quadruped.model import Ground, Observation, QuadrupedEngine
 from cpgexp.quadruped.motor_map import MotorMap
 from cpgexp.quadruped.perturbations import event_update, push_forces, timed_payload
@@ -72,6 +73,14 @@ class Quadruped:
                                    np.random.default_rng([seed, 17]))
         self.standing_height = float("nan")
         self._updates: int | None = None
+
+    @classmethod
+    def from_config(cls, cfg: ExperimentConfig, gui: bool = False,
+                    render: bool = False) -> Quadruped:
+        """The world a trial with this config runs: robot, scenario, engine, perturbation,
+        terrain and seed all from `cfg`, so no caller can drop one of them."""
+        return cls(cfg.robot, cfg.scenario, cfg.sim, gui=gui, render=render,
+                   perturbation=cfg.perturbation, terrain=cfg.terrain, seed=cfg.seed)
 
     @property
     def robot_mass(self) -> float:
