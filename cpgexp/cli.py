@@ -26,6 +26,7 @@ from cpgexp.studies.study import report as report_study
 from cpgexp.studies.train import open_training, report_training, run_training
 
 app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
+                  context_settings={"help_option_names": ["-h", "--help"]},  # as Hydra apps
                   help="Reproducible CPG + sensory-feedback locomotion experiments in PyBullet.")
 # logs and pipes get 120 columns (rich's 80 would abbreviate the summary tables); a real
 # terminal keeps its own width
