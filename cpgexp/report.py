@@ -19,6 +19,51 @@ def _numeric(values: pd.Series) -> bool:
     return pd.to_numeric(values, errors="coerce").notna().all()
 
 
+AXIS_LABELS = {  # a column or config key -> its symbol and unit, as a paper prints them
+    "feedback.gain": "PM gain γ",
+    "feedback.threshold": "PR threshold F_t [mg/4]",
+    "feedback.sigma": "Tegotae σ [rad/s per mg]",
+    "convergence_time_s": "convergence time T [s]",
+    "convergence_time_std_s": "convergence time T (φ^std, eq. 15) [s]",
+    "convergence_time_distance_s": "convergence time T (distance to trot) [s]",
+    "phase_deviation": "phase stability φ^s [1/rad]",
+    "cot": "cost of transport COT",
+    "speed_mps": "forward speed [m/s]",
+    "distance_m": "forward distance [m]",
+    "target_distance": "distance of φ to the target gait [rad]",
+}
+MECHANISMS = {"pm": "PM", "pr": "PR", "tegotae": "Tegotae", "none": "no feedback"}
+MEAN_STYLE = {"linestyle": "--", "color": "black", "linewidth": 1.2}  # on every box plot
+MEDIAN_STYLE = {"color": "black", "linewidth": 1.2}
+
+
+def axis_label(key: str) -> str:
+    """The printed label of a column or config key (the key itself if it has none)."""
+    return AXIS_LABELS.get(key, key)
+
+
+def _box_legend(ax: plt.Axes, colours: dict[str, str], paper: bool = False) -> None:
+    """Legend of a box plot: one patch per coloured group, what the lines and whiskers are,
+    and the paper's marks when drawn."""
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+
+    handles = [Patch(facecolor=c, edgecolor="black", label=name) for name, c in colours.items()]
+    handles += [Line2D([], [], **MEDIAN_STYLE, label="median"),
+                Line2D([], [], **MEAN_STYLE, label="mean"),
+                Patch(facecolor="none", edgecolor="none",
+                      label="box: quartiles; whiskers: 1.5 IQR")]
+    if paper:
+        handles += [Line2D([], [], marker="^", color="red", linestyle="none",
+                           markerfacecolor="none", label="paper: mean above"),
+                    Line2D([], [], marker="v", color="red", linestyle="none",
+                           markerfacecolor="none", label="paper: mean below"),
+                    Line2D([], [], marker="D", color="red", linestyle="none",
+                           label="paper: median")]
+    ax.legend(handles=handles, fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0),
+              borderaxespad=0.0)
+
+
 def sweep_figure(summary: pd.DataFrame, key: str, path: Path, tolerance: float,
                  hue: list[str] | None = None) -> Path:
     """Fig. 4/5 style against a swept value: T (mean ± std over successful trials) and success
@@ -27,28 +72,33 @@ def sweep_figure(summary: pd.DataFrame, key: str, path: Path, tolerance: float,
     data = summary.copy()
     data[key] = pd.to_numeric(data[key])
     groups = list(data.groupby(hue, sort=True)) if hue else [((), data)]
-    fig, (top, bottom) = plt.subplots(2, 1, figsize=(6.6, 5.6), sharex=True)
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(9.0, 5.6), sharex=True)
     twin = top.twinx()
     for i, (name, part) in enumerate(groups):
         part = part.sort_values(key)
         label = " ".join(str(v) for v in (name if isinstance(name, tuple) else (name,)))
         color = f"C{i}"
         top.errorbar(part[key], part["T_mean"], yerr=part["T_std"].fillna(0), fmt="o",
-                     color=color, capsize=3, label=f"T {label}".strip())  # converged trials
+                     color=color, capsize=3,
+                     label=f"T {label}, mean ± std of converged trials".replace("  ", " "))
         twin.plot(part[key], 100 * part["success_rate"], "s--", color=color, alpha=0.6,
-                  label=f"success {label}".strip())
+                  label=f"success rate {label}".strip())
         bottom.errorbar(part[key], part["target_distance_mean"],
                         yerr=part["target_distance_std"].fillna(0), fmt="o-", color=color,
-                        capsize=3, label=label or None)
-    top.set_ylabel("T [s] (dots)")
-    twin.set_ylabel("success rate [%] (squares)")
+                        capsize=3, label=f"{label} mean ± std of all trials".strip())
+    top.set_ylabel("T [s]")
+    twin.set_ylabel("success rate [%]")
     twin.set_ylim(-5, 105)
-    top.set_title(f"{int(data['n'].iloc[0])} trials per point")
-    bottom.axhline(tolerance, color="red", linestyle=":", linewidth=0.8)
-    bottom.set_ylabel("distance to target gait [rad]")
-    bottom.set_xlabel(key)
-    if hue:
-        bottom.legend(fontsize=8)
+    top.set_title(f"{int(data['n'].iloc[0])} trials per point", fontsize=10)
+    lines, names = top.get_legend_handles_labels()
+    more, more_names = twin.get_legend_handles_labels()
+    top.legend(lines + more, names + more_names, fontsize=7, loc="upper left",
+               bbox_to_anchor=(1.12, 1.0), borderaxespad=0.0)
+    bottom.axhline(tolerance, color="red", linestyle=":", linewidth=0.8,
+                   label=f"success tolerance {tolerance:g} rad")
+    bottom.set_ylabel(axis_label("target_distance"))
+    bottom.set_xlabel(axis_label(key))
+    bottom.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.12, 1.0), borderaxespad=0.0)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
@@ -56,8 +106,7 @@ def sweep_figure(summary: pd.DataFrame, key: str, path: Path, tolerance: float,
 
 
 SCENARIO_ORDER = ["normal", "noise", "damage", "load"]
-BOX_METRICS = {"convergence_time_s": "convergence time T [s]",
-               "phase_deviation": "phase deviation φ^s", "cot": "cost of transport"}
+BOX_METRICS = {m: axis_label(m) for m in ("convergence_time_s", "phase_deviation", "cot")}
 
 
 def comparison_figure(trials: pd.DataFrame, metric: str, label: str, path: Path) -> Path:
@@ -68,21 +117,25 @@ def comparison_figure(trials: pd.DataFrame, metric: str, label: str, path: Path)
     ok = metric_rows(trials, metric)
     scenarios = [s for s in SCENARIO_ORDER if s in set(trials["scenario"])] + \
         sorted(set(trials["scenario"]) - set(SCENARIO_ORDER))
-    fig, ax = plt.subplots(figsize=(7, 3.6))
+    colours = {"pm": "tab:green", "pr": "tab:orange"}
+    fig, ax = plt.subplots(figsize=(8.4, 3.8))
     for i, scenario in enumerate(scenarios):
-        for j, (mechanism, color) in enumerate((("pm", "tab:green"), ("pr", "tab:orange"))):
+        for j, (mechanism, color) in enumerate(colours.items()):
             values = pd.to_numeric(ok.loc[(ok["scenario"] == scenario) & (ok["feedback"] == mechanism),
                                           metric], errors="coerce").dropna()
             if len(values):
                 box = ax.boxplot(values, positions=[3 * i + j], widths=0.8, patch_artist=True,
-                                 showmeans=True, meanline=True)
+                                 showmeans=True, meanline=True, meanprops=MEAN_STYLE,
+                                 medianprops=MEDIAN_STYLE)
                 for patch in box["boxes"]:
                     patch.set_facecolor(color)
+            ax.text(3 * i + j, 0.01, f"n={len(values)}", transform=ax.get_xaxis_transform(),
+                    ha="center", fontsize=7)
     ax.set_xticks([3 * i + 0.5 for i in range(len(scenarios))],
-                  [f"S{SCENARIO_ORDER.index(s) + 1} {s}" if s in SCENARIO_ORDER else s
-                   for s in scenarios])
+                  [_group_label(s) for s in scenarios])
+    ax.set_xlim(-1, 3 * len(scenarios) - 1)  # every group's label inside the axes
     ax.set_ylabel(label)
-    ax.set_title("PM (green) vs PR (orange); dashed: mean")
+    _box_legend(ax, {MECHANISMS[m]: c for m, c in colours.items()})
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
@@ -100,10 +153,12 @@ def grf_figure(trials: pd.DataFrame, mechanism: str, path: Path, last_s: float) 
     for ax, scenario in zip(axes[0], scenarios):
         data = [pd.to_numeric(rows.loc[rows["scenario"] == scenario, f"grf_{leg}"],
                               errors="coerce").dropna() for leg in legs]
-        ax.boxplot(data, tick_labels=legs)
-        ax.set_title(scenario)
+        ax.boxplot(data, tick_labels=legs, medianprops=MEDIAN_STYLE)
+        ax.set_title(f"{_group_label(scenario)} (n={len(data[0])})", fontsize=9)
+        ax.set_xlabel("leg")
     axes[0][0].set_ylabel(f"mean GRF, last {last_s:g} s [N]")
-    fig.suptitle(f"GRF distribution per leg under {mechanism.upper()}")
+    fig.suptitle(f"GRF per leg under {MECHANISMS.get(mechanism, mechanism)} (box: quartiles "
+                 "over trials; whiskers: 1.5 IQR)", fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
@@ -144,11 +199,13 @@ def draw_study(folder: Path) -> list[Path]:
 
 
 def trace_figure(trace_path: Path, path: Path, stance_fraction: float = 0.1,
-                 load_last_s: float | None = None) -> Path:
-    """Gait diagram (stance per leg from the foot force) above the phase differences φ12,
-    φ13, φ14 and φ^std (paper Fig. 3C-D style), with the load phases of the last
-    `load_last_s` (default: the run's metrics.load_last_s) beside the diagram: each leg's GRF fundamental as a point at its lag behind
-    RF on a circle of one cycle (a trot puts RH and LF opposite RF, LH on it).
+                 load_last_s: float | None = None, cycles: int = 6) -> Path:
+    """Paper Fig. 3C-D style: the gait diagram of the last `cycles` CPG cycles (stance per
+    leg from the foot force; 40 s of them would be a grey block), the phase differences φ12,
+    φ13, φ14 and φ^std over the whole trial (how they converge) with that window shaded, and
+    the load phases of the last `load_last_s` (default: the run's metrics.load_last_s):
+    each leg's GRF fundamental at its lag behind RF on a circle of one cycle (a trot puts RH
+    and LF opposite RF, LH on it), one radius per leg so coinciding legs stay apart.
     Stance: force above `stance_fraction` of the trial's 95th-percentile force, so the
     diagram needs no robot constants."""
     from cpgexp.metrics import cpg_period, load_phases, phase_differences, phase_std_sum
@@ -164,36 +221,42 @@ def trace_figure(trace_path: Path, path: Path, stance_fraction: float = 0.1,
     phi_std = phase_std_sum(phi, metrics.window, metrics.profile)
     legs = [str(leg) for leg in data["legs"]]
     recent = max(2, int(round(load_last_s * rate)))
-    load = load_phases(force[-recent:], cpg_period(outputs[-recent:]))
+    period = cpg_period(outputs[-recent:])
+    load = load_phases(force[-recent:], period)
+    shown = slice(max(0, len(t) - int(round(cycles * period))) if np.isfinite(period) else 0, None)
     threshold = stance_fraction * np.percentile(force, 95)
-    fig = plt.figure(figsize=(10, 5))
-    grid = fig.add_gridspec(2, 2, width_ratios=[4, 1], height_ratios=[1, 2])
+    fig = plt.figure(figsize=(11, 5.4))
+    grid = fig.add_gridspec(2, 2, width_ratios=[3.2, 1], height_ratios=[1, 1.6])
     top = fig.add_subplot(grid[0, 0])
-    bottom = fig.add_subplot(grid[1, 0], sharex=top)
+    bottom = fig.add_subplot(grid[1, 0])
     wheel = fig.add_subplot(grid[:, 1], projection="polar")
     for k in range(len(legs)):
-        on = force[:, k] > threshold
-        top.fill_between(t, k - 0.4, k + 0.4, where=on, step="mid", color="black", linewidth=0)
+        on = force[shown, k] > threshold
+        top.fill_between(t[shown], k - 0.4, k + 0.4, where=on, step="mid", color="black",
+                         linewidth=0)
     top.set_yticks(range(len(legs)), legs)
     top.set_ylim(-0.6, len(legs) - 0.4)
     top.invert_yaxis()
-    top.set_title("gait diagram (black: stance, foot force above 10 % of its 95th percentile)",
-                  fontsize=9)
+    top.set_xlim(t[shown][0], t[-1])
+    top.set_xlabel("time after release [s]")
+    top.set_title(f"gait diagram, last {cycles} cycles (black: stance, foot force above "
+                  f"{100 * stance_fraction:g} % of its 95th percentile)", fontsize=9)
     for j, name in enumerate(("φ12", "φ13", "φ14")):
         bottom.plot(t, phi[:, j], label=name, linewidth=1)
-    bottom.plot(t, phi_std, color="grey", linewidth=0.8, label="φ^std (smoothed)")
-    bottom.axhline(metrics.threshold, color="red", linestyle=":", linewidth=0.8)
+    bottom.plot(t, phi_std, color="grey", linewidth=0.8, label="φ^std (eq. 14)")
+    bottom.axhline(metrics.threshold, color="red", linestyle=":", linewidth=0.8,
+                   label=f"φ^std threshold {metrics.threshold:g} rad (eq. 15)")
+    bottom.axvspan(t[shown][0], t[-1], color="C7", alpha=0.15, label="gait diagram window")
     bottom.set_yticks([0, np.pi / 2, np.pi], ["0", "π/2", "π"])
     bottom.set_xlabel("time after release [s]")
     bottom.set_ylabel("phase difference [rad]")
-    bottom.legend(loc="upper right", ncol=4, fontsize=8)
-    lags = (0.0,) + load.phases
-    for leg, lag in zip(legs, lags):
-        wheel.plot([2 * np.pi * lag], [1.0], "o")
-        wheel.annotate(leg, (2 * np.pi * lag, 1.0), textcoords="offset points", xytext=(4, 4))
-    wheel.set_ylim(0, 1.2)
+    bottom.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=6, fontsize=8)
+    for k, (leg, lag) in enumerate(zip(legs, (0.0,) + load.phases)):
+        wheel.plot([2 * np.pi * lag], [1.0 - 0.15 * k], "o", markersize=8, label=leg)
+    wheel.set_ylim(0, 1.1)
     wheel.set_yticks([])
     wheel.set_xticks(np.radians([0, 90, 180, 270]), ["0", "¼", "½", "¾"])
+    wheel.legend(loc="upper center", bbox_to_anchor=(0.5, -0.08), ncol=4, fontsize=8)
     wheel.set_title(f"load phases, last {load_last_s:g} s\n(lag behind RF, cycles)\n"
                     f"gait_load: {load.gait}, coherence {load.coherence:.2f}", fontsize=9)
     fig.tight_layout()
@@ -242,7 +305,7 @@ def _paper_sweep(spec: dict, table: pd.DataFrame, path: Path) -> Path:
 
     x = spec["x"]
     data = table.assign(_x=pd.to_numeric(table[x], errors="coerce"))
-    fig, ax = plt.subplots(figsize=(7, 4))
+    fig, ax = plt.subplots(figsize=(9.4, 4))
     twin = ax.twinx()
     for i, shade in enumerate(spec.get("shade", [])):
         low, high = shade["range"]
@@ -255,18 +318,20 @@ def _paper_sweep(spec: dict, table: pd.DataFrame, path: Path) -> Path:
     stats = times.groupby(good["_x"]).agg(["mean", "std", "count"])
     twin.plot(rate.index, rate.values, "s--", color="tab:blue", label="ours: success rate")
     ax.errorbar(stats.index, stats["mean"], yerr=stats["std"].fillna(0), fmt="o",
-                color="tab:green", capsize=3, label="ours: T of successful trials")
+                color="tab:green", capsize=3,
+                label="ours: T, mean ± std of the\nsuccessful trials (no bar: n = 1)")
     for point in spec.get("points", []):
         ax.plot(point["x"], point["y"], "*", color="red", markersize=12, label=point.get("label"))
-    ax.set_xlabel(x)
-    ax.set_ylabel("convergence time T [s]")
+    ax.set_xlabel(axis_label(x))
+    ax.set_ylabel(axis_label(spec.get("metric", "convergence_time_s")))
     twin.set_ylabel("success rate [%]")
     twin.set_ylim(-5, 105)
     n = int(groups.size().max()) if len(data) else 0
     ax.set_title(f"{spec.get('title', x)} ({n} trials per point)", fontsize=10)
     handles = ax.get_legend_handles_labels()
     more = twin.get_legend_handles_labels()
-    ax.legend(handles[0] + more[0], handles[1] + more[1], fontsize=7, loc="upper right")
+    ax.legend(handles[0] + more[0], handles[1] + more[1], fontsize=7, loc="upper left",
+              bbox_to_anchor=(1.1, 1.0), borderaxespad=0.0)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
@@ -304,6 +369,7 @@ def _paper_box(spec: dict, table: pd.DataFrame, results: list, paper_values: dic
     width = len(hues) + 1
     fig, ax = plt.subplots(figsize=(max(6, 1.6 * len(groups) * len(hues)), 4))
     medians = paper_values.get(spec["name"], {})
+    marked = False  # any of the paper's values drawn
     for i, group in enumerate(groups):
         for j, h in enumerate(hues):
             pos = width * i + j
@@ -312,13 +378,16 @@ def _paper_box(spec: dict, table: pd.DataFrame, results: list, paper_values: dic
                 part = part[part[hue].astype(str) == h]
             values = pd.to_numeric(part[metric], errors="coerce").dropna()
             if len(values):
-                box = ax.boxplot(values, positions=[pos], widths=0.7, patch_artist=True)
+                box = ax.boxplot(values, positions=[pos], widths=0.7, patch_artist=True,
+                                 showmeans=True, meanline=True, meanprops=MEAN_STYLE,
+                                 medianprops=MEDIAN_STYLE)
                 box["boxes"][0].set_facecolor(f"C{j}")
             ax.text(pos, 0.01, f"n={len(values)}", transform=ax.get_xaxis_transform(),
                     ha="center", fontsize=7)
             paper = (medians.get(h, {}) if h is not None else medians).get(group)
             if paper is not None:
                 ax.plot(pos, paper, "D", color="red", markersize=7)
+                marked = True
             for result in results:
                 c = result.claim
                 if (c.test == "value" and c.table == spec["table"] and c.metric == metric
@@ -328,16 +397,23 @@ def _paper_box(spec: dict, table: pd.DataFrame, results: list, paper_values: dic
                         if bound is not None and c.stat in ("mean", "median"):
                             ax.plot(pos, bound, marker, color="red", markersize=8,
                                     markerfacecolor="none")
-    ax.set_xticks([width * i + (len(hues) - 1) / 2 for i in range(len(groups))], groups)
-    labels = ", ".join(f"C{j}: {h}" for j, h in enumerate(hues) if h is not None)
-    ax.set_title(f"{spec.get('title', metric)} — {which}\n"
-                 f"colours {labels}; red: the paper (△ mean above, ▽ mean below, ◆ median)",
-                 fontsize=9)
-    ax.set_ylabel(metric)
+                            marked = True
+    ax.set_xticks([width * i + (len(hues) - 1) / 2 for i in range(len(groups))],
+                  [_group_label(g) for g in groups])
+    ax.set_xlim(-1, width * len(groups) - 1)
+    ax.set_title(f"{spec.get('title', metric)}: {which}", fontsize=10)
+    ax.set_ylabel(axis_label(metric))
+    _box_legend(ax, {MECHANISMS.get(h, h): f"C{j}" for j, h in enumerate(hues) if h is not None},
+                paper=marked)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
     return path
+
+
+def _group_label(group: str) -> str:
+    """'load' -> 'S4 load': the paper's situation numbers on the situations' names."""
+    return f"S{SCENARIO_ORDER.index(group) + 1} {group}" if group in SCENARIO_ORDER else group
 
 
 def _paper_legs(spec: dict, table: pd.DataFrame, path: Path) -> Path:
@@ -352,9 +428,13 @@ def _paper_legs(spec: dict, table: pd.DataFrame, path: Path) -> Path:
     for ax, group in zip(axes[0], groups):
         part = rows[rows[spec["by"]].astype(str) == group]
         data = [pd.to_numeric(part[c], errors="coerce").dropna() for c in columns]
-        ax.boxplot(data, tick_labels=[c.split("_")[-1] for c in columns])
-        ax.set_title(f"{group} (n={len(part)})", fontsize=9)
-    fig.suptitle(f"{spec.get('title', '')} — {which}", fontsize=10)
+        ax.boxplot(data, tick_labels=[c.split("_")[-1] for c in columns],
+                   medianprops=MEDIAN_STYLE)
+        ax.set_title(f"{_group_label(group)} (n={len(part)})", fontsize=9)
+        ax.set_xlabel("leg")
+    axes[0][0].set_ylabel("mean GRF [N]")
+    fig.suptitle(f"{spec.get('title', '')}: {which} (box: quartiles; whiskers: 1.5 IQR)",
+                 fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
