@@ -1,0 +1,70 @@
+"""Figures a paper could print, checked on synthetic tables: every group's label drawn and
+inside the figure (no clipping), axes named by symbol and unit, a legend for the colours."""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+import pytest
+
+from cpgexp import report
+
+
+@pytest.fixture
+def drawn(monkeypatch) -> list[plt.Figure]:
+    """The figures the report functions draw, kept open for inspection."""
+    figures: list[plt.Figure] = []
+    close = plt.close
+    monkeypatch.setattr(report.plt, "close", figures.append)
+    yield figures
+    for figure in figures:
+        close(figure)
+
+
+def situations() -> pd.DataFrame:
+    rng = np.random.default_rng(0)
+    rows = [{"scenario": s, "feedback": f, "status": "ok", "converged": True, "success": True,
+             "convergence_time_s": rng.uniform(1, 5), "phase_deviation": rng.uniform(3, 7),
+             "cot": rng.uniform(0.5, 2), **{f"grf_{leg}": rng.uniform(4, 9) for leg in report.LEGS}}
+            for s in report.SCENARIO_ORDER for f in ("pm", "pr") for _ in range(4)]
+    return pd.DataFrame(rows)
+
+
+def texts_inside(figure: plt.Figure) -> None:
+    """Everything drawn (tick labels, legends outside the axes, titles) lies on the canvas."""
+    figure.canvas.draw()
+    drawn = figure.get_tightbbox(figure.canvas.get_renderer()).transformed(figure.dpi_scale_trans)
+    box = figure.bbox
+    assert box.x0 - 1 <= drawn.x0 and drawn.x1 <= box.x1 + 1
+    assert box.y0 - 1 <= drawn.y0 and drawn.y1 <= box.y1 + 1
+
+
+def test_comparison_box_plot_labels_every_situation_inside_the_figure(tmp_path, drawn) -> None:
+    table = situations()
+    table.loc[table["scenario"] == "load", "converged"] = False
+    report.comparison_figure(table, "convergence_time_s", report.axis_label("convergence_time_s"),
+                             tmp_path / "b.png")  # no box in S4: its label must still show
+    (figure,) = drawn
+    ax = figure.axes[0]
+    figure.canvas.draw()
+    low, high = ax.get_xlim()
+    shown = [t.get_text() for t, x in zip(ax.get_xticklabels(), ax.get_xticks()) if low <= x <= high]
+    assert shown == ["S1 normal", "S2 noise", "S3 damage", "S4 load"]
+    assert ax.get_ylabel() == "convergence time T [s]"
+    legend = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert {"PM", "PR", "median", "mean"} <= set(legend)
+    texts_inside(figure)
+
+
+def test_paper_sweep_names_gamma_and_explains_the_error_bars(tmp_path, drawn) -> None:
+    table = pd.DataFrame({"feedback.gain": np.repeat([0.0, 0.2, 0.36], 3),
+                          "success": [False] * 3 + [True] * 6,
+                          "convergence_time_s": np.linspace(1, 9, 9)})
+    spec = {"x": "feedback.gain", "title": "Fig. 4", "shade": [{"range": [0.1, 0.4], "label": "paper"}]}
+    report._paper_sweep(spec, table, tmp_path / "s.png")
+    (figure,) = drawn
+    ax = figure.axes[0]
+    assert ax.get_xlabel() == "PM gain γ" and ax.get_ylabel() == "convergence time T [s]"
+    assert any("mean ± std" in t.get_text() for t in ax.get_legend().get_texts())
+    texts_inside(figure)
