@@ -167,7 +167,7 @@ def record_trial(cfg: ExperimentConfig, out: Path | None, trace: bool, gui: bool
     from rich.progress import (BarColumn, MofNCompleteColumn, Progress, TextColumn,
                                TimeElapsedColumn, TimeRemainingColumn)
 
-    from cpgexp.video import TrialRecorder, VideoError, check_extra, frame_count
+    from cpgexp.video import TrialRecorder, VideoError, check_camera, check_extra, frame_count
 
     sim = cfg.sim
     updates = sim.hold_updates + int(round(sim.duration_s * sim.control_hz))
@@ -177,6 +177,7 @@ def record_trial(cfg: ExperimentConfig, out: Path | None, trace: bool, gui: bool
              "the trial's length with its hold")
     try:
         check_extra(video)
+        check_camera(cfg)
     except VideoError as exc:
         fail(str(exc))
     total = frame_count(updates - start, sim.control_hz, fps)

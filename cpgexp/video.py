@@ -17,7 +17,9 @@ from typing import Any, Callable
 
 import numpy as np
 
+from cpgexp.config import ExperimentConfig
 from cpgexp.metrics import phase_differences
+from cpgexp.quadruped.world import Quadruped
 from cpgexp.schema import LEGS
 
 SUFFIXES = (".mp4", ".gif")
@@ -63,6 +65,18 @@ def check_extra(path: Path) -> None:
     except ImportError as exc:
         raise VideoError(f"--video needs the optional extra: pip install 'cpgexp[video]' "
                          f"({exc.name} is missing)") from None
+
+
+def check_camera(cfg: ExperimentConfig) -> None:
+    """Refuse a recording whose engine cannot draw here (no OpenGL platform), before any
+    trial runs: one small image from a world of this config."""
+    world = Quadruped.from_config(cfg, render=True)
+    try:
+        world.render(64, 64)
+    except RuntimeError as exc:
+        raise VideoError(f"--video: {exc}") from None
+    finally:
+        world.close()
 
 
 def frame_count(updates: int, control_hz: float, fps: float) -> int:

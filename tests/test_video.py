@@ -79,6 +79,22 @@ def test_bad_video_options_are_refused(tmp_path, args, message):
     assert not out.exists()
 
 
+def test_a_camera_that_cannot_draw_is_refused_before_the_trial(tmp_path, monkeypatch):
+    pytest.importorskip("imageio_ffmpeg")
+
+    def no_platform(self, width, height):
+        raise RuntimeError("sim=mujoco cannot render with MUJOCO_GL='osmesa' (no library)")
+
+    monkeypatch.setattr("cpgexp.engines.mujoco.MujocoQuadrupedWorld.render", no_platform)
+    out, video = tmp_path / "never", tmp_path / "t.mp4"
+    result = runner.invoke(app, ["run", "--out", str(out), "--video", str(video), *SHORT,
+                                 "sim=mujoco"])
+    assert result.exit_code == 2
+    assert "--video: sim=mujoco cannot render with MUJOCO_GL='osmesa'" in result.output
+    assert len(result.output.strip().splitlines()) == 1
+    assert not out.exists() and not video.exists()
+
+
 def test_missing_extra_is_one_line_and_exit_2(tmp_path, monkeypatch):
     monkeypatch.setitem(sys.modules, "imageio_ffmpeg", None)  # import fails as if missing
     out = tmp_path / "never"

@@ -36,6 +36,7 @@ what PyBullet does with the same config (measured; docs/engines.md):
 from __future__ import annotations
 
 import math
+import os
 from xml.etree import ElementTree
 
 import mujoco
@@ -415,8 +416,10 @@ class MujocoQuadrupedWorld:
             try:
                 renderer = self._renderer = mujoco.Renderer(self._view_model, height, width)
             except Exception as exc:  # no OpenGL platform: one line, not a driver traceback
-                raise RuntimeError(f"sim=mujoco cannot render: {' '.join(str(exc).split())} "
-                                   "(set MUJOCO_GL=egl or osmesa on a headless machine)") from None
+                platform = os.environ.get("MUJOCO_GL", "")
+                raise RuntimeError(f"sim=mujoco cannot render with MUJOCO_GL={platform!r} "
+                                   f"({' '.join(str(exc).split())}); valid: egl or osmesa "
+                                   "headless, glfw with a display") from None
             self._camera = mujoco.MjvCamera()
             self._camera.distance, self._camera.azimuth, self._camera.elevation = 0.75, 130.0, -22.0
         view = self._view_data
