@@ -90,8 +90,8 @@ class CpgexpEnv(gym.Env):
     metadata = {"render_modes": RENDER_MODES, "render_fps": 30}
     env_id = ""
     robot = ""
-    dt = 1.0 / 30
-    max_steps = 0
+    dt: float  # set by _set_rate
+    max_steps: int
 
     def __init__(self, overrides: list[str] | tuple[str, ...] = (),
                  render_mode: str | None = None, width: int = 640, height: int = 480) -> None:
