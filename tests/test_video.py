@@ -40,6 +40,18 @@ def test_mp4_has_the_frame_rate_and_count_and_leaves_the_row_unchanged(tmp_path)
     assert recorded == unrecorded
 
 
+def test_mujoco_records_a_readable_gif(tmp_path):
+    imageio = pytest.importorskip("imageio")
+    video = tmp_path / "t.gif"
+    result = runner.invoke(app, ["run", "--out", str(tmp_path / "rec"), "--video", str(video),
+                                 "--video-size", "96x64", "--video-fps", "10", *SHORT,
+                                 "sim=mujoco"])
+    assert result.exit_code == 0, result.output
+    frames = imageio.mimread(video)
+    assert len(frames) == frame_count(70, 60.0, 10.0)
+    assert frames[0].shape[:2] == (64, 96) and frames[-1].std() > 10
+
+
 def test_gif_without_overlay(tmp_path):
     imageio = pytest.importorskip("imageio")
     video = tmp_path / "t.gif"
@@ -57,7 +69,7 @@ def test_gif_without_overlay(tmp_path):
     (["--video", "t.mp4", "--video-size", "640"], "--video-size '640' is not WIDTHxHEIGHT"),
     (["--video", "t.mp4", "--video-fps", "0"], "--video-fps 0 is out of range"),
     (["--video", "t.mp4", "--video-from", "99"], "--video-from 99: valid: [0, 1.16667) s"),
-    (["--video", "t.mp4", "sim=mujoco"], "--video: sim=mujoco has no camera yet"),
+    (["--video", "t.mp4", "robot=looper"], "`cpgexp run` runs robot=quadruped only"),
 ])
 def test_bad_video_options_are_refused(tmp_path, args, message):
     out = tmp_path / "never"
@@ -65,6 +77,22 @@ def test_bad_video_options_are_refused(tmp_path, args, message):
     assert result.exit_code == 2
     assert message in " ".join(result.output.split())
     assert not out.exists()
+
+
+def test_a_camera_that_cannot_draw_is_refused_before_the_trial(tmp_path, monkeypatch):
+    pytest.importorskip("imageio_ffmpeg")
+
+    def no_platform(self, width, height):
+        raise RuntimeError("sim=mujoco cannot render with MUJOCO_GL='osmesa' (no library)")
+
+    monkeypatch.setattr("cpgexp.engines.mujoco.MujocoQuadrupedWorld.render", no_platform)
+    out, video = tmp_path / "never", tmp_path / "t.mp4"
+    result = runner.invoke(app, ["run", "--out", str(out), "--video", str(video), *SHORT,
+                                 "sim=mujoco"])
+    assert result.exit_code == 2
+    assert "--video: sim=mujoco cannot render with MUJOCO_GL='osmesa'" in result.output
+    assert len(result.output.strip().splitlines()) == 1
+    assert not out.exists() and not video.exists()
 
 
 def test_missing_extra_is_one_line_and_exit_2(tmp_path, monkeypatch):
