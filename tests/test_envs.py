@@ -164,7 +164,9 @@ def test_the_papers_gait_scores_above_standing_still(engine: str) -> None:
     walking, _ = episode_return("cpgexp/QuadrupedCPG-v0", engine, lambda e: np.zeros(8, np.float32))
     standing, info = episode_return("cpgexp/QuadrupedJoints-v0", engine,
                                     lambda e: (e._world.locked_pose / limits).ravel())
-    assert abs(info["x_m"]) < 0.01  # the standing robot stood
+    # the standing robot stood: within a tenth of its 0.3 m body (the seeded release tilt,
+    # sim.release_tilt_deg, shifts the landing by about a centimetre)
+    assert abs(info["x_m"]) < 0.03
     assert walking > standing
 
 
