@@ -150,7 +150,7 @@ def run(
 
 def check_video_options(video: Path | None, size: str, fps: float) -> tuple[int, int]:
     """The frame size, once the file name, the fps and the [video] extra are checked."""
-    from cpgexp.video import VideoError, check_video, parse_size
+    from cpgexp.quadruped.video import VideoError, check_video, parse_size
 
     try:
         frame = parse_size(size)
@@ -168,7 +168,7 @@ def record_trial(cfg: ExperimentConfig, out: Path | None, trace: bool, gui: bool
     from rich.progress import (BarColumn, MofNCompleteColumn, Progress, TextColumn,
                                TimeElapsedColumn, TimeRemainingColumn)
 
-    from cpgexp.video import TrialRecorder, VideoError, check_camera, check_extra, frame_count
+    from cpgexp.quadruped.video import TrialRecorder, VideoError, check_camera, check_extra, frame_count
 
     sim = cfg.sim
     updates = sim.hold_updates + int(round(sim.duration_s * sim.control_hz))
@@ -332,7 +332,7 @@ def report(folder: Path = typer.Argument(..., help="a results folder of sweep/co
            claims: Optional[Path] = ClaimsOpt) -> None:
     """Redraw summary.csv and every figure of a results folder from its CSVs alone; on a
     reproduction folder, re-judge the claims (from the claims file as it is now) into report.md."""
-    from cpgexp.reproduce import REPRODUCE_FILE, report_reproduction
+    from cpgexp.paper.reproduce import REPRODUCE_FILE, report_reproduction
 
     with refusals():
         if (folder / REPRODUCE_FILE).is_file():
@@ -373,7 +373,7 @@ def reproduce(paper: str = typer.Argument(..., help="pm-pr | looper | biped"),
     """A paper's whole evaluation into one folder (one subfolder per study or learner seed)
     and report.md setting the paper's claims (conf/paper/) beside ours. The overrides apply
     to every study inside; `--resume DIR` runs only what is missing."""
-    from cpgexp.reproduce import open_reproduction, resume_reproduction, write_report
+    from cpgexp.paper.reproduce import open_reproduction, resume_reproduction, write_report
 
     with refusals():
         jobs = check_workers(jobs, executor)
@@ -469,7 +469,7 @@ def bench(overrides: Optional[list[str]] = OverridesArg, out: Optional[Path] = O
                                             help="consecutive trials for the RSS growth figure")) -> None:
     """Throughput, scaling and memory of the default trial on each engine, side by side;
     writes bench.csv (metric, one column per engine, and MuJoCo over PyBullet)."""
-    from cpgexp.bench import ENGINES, RATIO, bench_rows, run_bench, write_bench
+    from cpgexp.quadruped.bench import ENGINES, RATIO, bench_rows, run_bench, write_bench
 
     if trials < 1 or memory_trials < 1:
         fail(f"--trials {trials} / --memory-trials {memory_trials}: must be at least 1")

@@ -20,7 +20,7 @@ from typing import Any
 from omegaconf import DictConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
-from cpgexp.metrics import CONVERGENCE_METHODS, GAITS, PROFILES
+from cpgexp.quadruped.metrics import CONVERGENCE_METHODS, GAITS, PROFILES
 from cpgexp.resources import conf_dir
 from cpgexp.schema import SCHEMAS, ConfigError, MetricsConfig, PerturbationConfig, TerrainConfig
 

@@ -208,7 +208,7 @@ def trace_figure(trace_path: Path, path: Path, stance_fraction: float = 0.1,
     and LF opposite RF, LH on it), one radius per leg so coinciding legs stay apart.
     Stance: force above `stance_fraction` of the trial's 95th-percentile force, so the
     diagram needs no robot constants."""
-    from cpgexp.metrics import cpg_period, load_phases, phase_differences, phase_std_sum
+    from cpgexp.quadruped.metrics import cpg_period, load_phases, phase_differences, phase_std_sum
 
     metrics = folder_metrics(Path(trace_path).parent)
     load_last_s = metrics.load_last_s if load_last_s is None else load_last_s
@@ -287,7 +287,7 @@ def phase_response_figure(curves: dict[str, tuple[np.ndarray, np.ndarray]], titl
 def _gait_trials(rows: pd.DataFrame) -> tuple[pd.DataFrame, str]:
     """The trials that formed a gait (as the paper plotted), or every upright trial when none
     did, so a figure still shows what happened; the second value says which."""
-    from cpgexp.claims import truthy
+    from cpgexp.paper.claims import truthy
 
     if "success" not in rows:
         return rows, "all runs"
@@ -301,7 +301,7 @@ def _gait_trials(rows: pd.DataFrame) -> tuple[pd.DataFrame, str]:
 def _paper_sweep(spec: dict, table: pd.DataFrame, path: Path) -> Path:
     """Fig. 4/5: success rate and mean ± std T of successful trials against the swept
     value, the paper's success ranges shaded and its stated points marked."""
-    from cpgexp.claims import truthy
+    from cpgexp.paper.claims import truthy
 
     x = spec["x"]
     data = table.assign(_x=pd.to_numeric(table[x], errors="coerce"))
@@ -418,7 +418,7 @@ def _group_label(group: str) -> str:
 
 def _paper_legs(spec: dict, table: pd.DataFrame, path: Path) -> Path:
     """Fig. 10-11: per group, the distribution over trials of each leg's mean GRF."""
-    from cpgexp.claims import select
+    from cpgexp.paper.claims import select
 
     rows, which = _gait_trials(select(table, spec.get("select", {})))
     groups = _ordered(table[spec["by"]], spec.get("order"))

@@ -332,7 +332,7 @@ class MujocoSimConfig(SimConfig):
 @dataclass
 class MetricsConfig:
     """How T, φ^std, φ^s, success and the load-phase gait are measured (docs/metrics.md).
-    profile, convergence and target_gait are checked against cpgexp.metrics by config."""
+    profile, convergence and target_gait are checked against cpgexp.quadruped.metrics by config."""
 
     profile: str = "authors"  # authors | raw | printed
     convergence: str = "distance"  # distance: authors' method 2 (their figure code); std: eq. 15

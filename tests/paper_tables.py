@@ -1,4 +1,4 @@
-"""Synthetic tables with the papers' effects (as read by cpgexp.claims.read_tables), for the
+"""Synthetic tables with the papers' effects (as read by cpgexp.paper.claims.read_tables), for the
 claims' null and power tests: cheap, seeded, no simulator."""
 
 from __future__ import annotations

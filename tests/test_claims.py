@@ -6,7 +6,7 @@ import pytest
 from omegaconf import OmegaConf
 from typer.testing import CliRunner
 
-from cpgexp.claims import Claim, ClaimsError, judge, load_claims, read_tables, verdicts
+from cpgexp.paper.claims import Claim, ClaimsError, judge, load_claims, read_tables, verdicts
 from cpgexp.cli import app
 from cpgexp.resources import conf_dir
 

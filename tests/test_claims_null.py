@@ -22,7 +22,7 @@ import pandas as pd
 import pytest
 
 import paper_tables
-from cpgexp.claims import Claim, judge_all, load_claims, select
+from cpgexp.paper.claims import Claim, judge_all, load_claims, select
 from cpgexp.resources import conf_dir
 
 DRAWS = {"pm_pr": 10, "looper": 20, "biped": 20}  # per null (pm-pr: 1 s a draw)
@@ -112,7 +112,7 @@ def test_no_claim_passes_on_tables_whose_content_is_destroyed(paper):
 def test_the_null_catches_a_test_that_cannot_fail(monkeypatch):
     """The harness is not blind: a compare test whose p is always 0 is reproduced on every
     permuted table."""
-    import cpgexp.claim_stats as claim_stats
+    import cpgexp.paper.claim_stats as claim_stats
 
     real = claim_stats.compare
     monkeypatch.setattr(claim_stats, "compare",

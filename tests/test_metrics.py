@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from cpgexp import metrics
+from cpgexp.quadruped import metrics
 
 
 def circle(phases, t):

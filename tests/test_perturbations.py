@@ -6,7 +6,7 @@ import pandas as pd
 import pytest
 
 from cpgexp.config import compose
-from cpgexp.metrics import recovery_time
+from cpgexp.quadruped.metrics import recovery_time
 from cpgexp.quadruped.perturbations import SensorFault, push_forces
 from cpgexp.quadruped.terrain import gravity, heightfield
 from cpgexp.schema import PerturbationConfig, TerrainConfig

@@ -3,7 +3,7 @@
 # them, each with the paper's sentence quoted, and how `cpgexp reproduce pm-pr` tests it.
 # This file is the only place these claims and their thresholds live; edit it and
 # `cpgexp report DIR` re-judges a run without re-simulating. Written 2026-12-15, before the
-# regenerated runs it judges. Tests (cpgexp/claims.py, cpgexp/claim_stats.py):
+# regenerated runs it judges. Tests (cpgexp/paper/claims.py, cpgexp/paper/claim_stats.py):
 #   compare     each A less/greater than each B (`direction`): one-sided Mann-Whitney U
 #   value       the mean (t-test) or median (sign test) lies in [low, high] (one end may be open)
 #   rate        per group of `per`, the share of `column` true is significantly beyond

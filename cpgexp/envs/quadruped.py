@@ -23,7 +23,7 @@ import math
 import numpy as np
 
 from cpgexp.envs import CpgexpEnv, box
-from cpgexp.metrics import mechanical_power
+from cpgexp.quadruped.metrics import mechanical_power
 from cpgexp.quadruped.model import Observation
 from cpgexp.quadruped.sensors import GrfSensor
 from cpgexp.quadruped.trial import QuadrupedTrial, is_fallen

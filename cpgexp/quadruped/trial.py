@@ -20,7 +20,7 @@ from cpgexp.feedback import Feedback, NoFeedback
 from cpgexp.feedback.phase_modulation import PhaseModulation
 from cpgexp.feedback.phase_reset import PhaseReset
 from cpgexp.feedback.tegotae import Tegotae
-from cpgexp.metrics import (cost_of_transport, cpg_period, gait_metrics, load_phases,
+from cpgexp.quadruped.metrics import (cost_of_transport, cpg_period, gait_metrics, load_phases,
                             mechanical_power, phase_differences, phase_std_sum, recovery_time)
 from cpgexp.quadruped.model import Observation
 from cpgexp.quadruped.perturbations import SensorFault, event_update

@@ -4,7 +4,7 @@ The claims file is the only place a claim, its number and its threshold live: th
 knows test *kinds* (two groups compared, a value against a bound, a rate, which group is
 extreme, a correlation), never a paper's numbers or a robot's settings. So editing a
 threshold in the file changes a verdict on `cpgexp report DIR` without re-simulating.
-This module picks each claim's rows and replicates; cpgexp.claim_stats does the numbers.
+This module picks each claim's rows and replicates; cpgexp.paper.claim_stats does the numbers.
 
 Verdicts, at the file's alpha after Benjamini-Hochberg over all the paper's judged claims
 (a failed or impossible test counts in the family with p = 1):
@@ -38,8 +38,8 @@ import numpy as np
 import pandas as pd
 from omegaconf import OmegaConf
 
-from cpgexp import claim_stats
-from cpgexp.claim_stats import Test
+from cpgexp.paper import claim_stats
+from cpgexp.paper.claim_stats import Test
 from cpgexp.schema import ConfigError
 
 TESTS = ("compare", "value", "rate", "extreme", "correlation")

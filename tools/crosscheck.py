@@ -1,15 +1,17 @@
 """Cross-engine checks: the same URDF's mass properties and the same servo's step response,
-read from a PyBullet and a MuJoCo quadruped world (tests and docs/engines.md use these).
+read from a PyBullet and a MuJoCo quadruped world (tests and docs/engines.md use these). An analysis
+script, outside the package: run it from the checkout.
 
-`python -m cpgexp.engines.crosscheck [FOLDER]` draws the step-response and GRF-trace figures
+`python tools/crosscheck.py [FOLDER]` draws the step-response and GRF-trace figures
 (default docs/figures) and prints each engine's contact counts and GRF rises per cycle;
-`python -m cpgexp.engines.crosscheck table PYBULLET_RUN MUJOCO_RUN` prints the cross-engine
+`python tools/crosscheck.py table PYBULLET_RUN MUJOCO_RUN` prints the cross-engine
 tables of two compare-pm-pr results folders.
 """
 
 from __future__ import annotations
 
 import sys
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -99,27 +101,35 @@ def step_response(world, step_rad: float, updates: int = 30, leg: str = "RF",
     return angles
 
 
-def contact_census(engine: str, overrides: list[str] = ()) -> tuple[dict[str, float], object]:
-    """One trial on `engine`, counting at each update's last substep the contact points of
-    each foot with the floor and those of any other part of the robot; returns the counts
-    (means per update after release) and the trial's trace."""
-    from cpgexp.quadruped import trial, world
+@dataclass
+class CensusTrace:
+    """What the census keeps of a trial: the sensed GRF and the CPG outputs per update."""
 
-    base = world.engine_class(engine)
-    counts: list[tuple[int, int]] = []
+    rate_hz: float
+    release: int
+    grf: np.ndarray
+    cpg_outputs: np.ndarray
 
-    class Counting(base):
-        def step(self, *args, **kwargs):
-            obs = super().step(*args, **kwargs)
-            counts.append(_contacts(self))
-            return obs
+
+def contact_census(engine: str, overrides: list[str] = ()) -> tuple[dict[str, float], CensusTrace]:
+    """One trial on `engine`, counting after each update (its last substep) the contact points
+    of each foot with the floor and those of any other part of the robot; returns the counts
+    (means per update after release) and the trial's GRF and CPG outputs. The trial is driven
+    update by update, as `trial.simulate` does, so its world is the CLI's."""
+    from cpgexp.quadruped.trial import QuadrupedTrial
 
     cfg = compose([f"sim={engine}", *overrides])
-    saved, world.engine_class = world.engine_class, lambda name: Counting
+    sim = cfg.sim
+    total = sim.hold_updates + int(round(sim.duration_s * sim.control_hz))
+    trace = CensusTrace(sim.control_hz, sim.hold_updates, np.empty((total, 4)), np.empty((total, 2, 4)))
+    counts: list[tuple[int, int]] = []
+    trial = QuadrupedTrial(cfg)
     try:
-        trace, _ = trial.simulate(cfg)
+        for n in range(total):
+            trace.cpg_outputs[n], _, trace.grf[n] = trial.step()
+            counts.append(_contacts(trial.world.engine))
     finally:
-        world.engine_class = saved
+        trial.close()
     after = np.array(counts[trace.release:])
     return {"foot_points_per_update": float(after[:, 0].mean()),
             "other_points_per_update": float(after[:, 1].mean()),

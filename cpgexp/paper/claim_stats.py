@@ -1,4 +1,4 @@
-"""The statistics behind a claim's verdict, on plain arrays (cpgexp.claims picks the rows).
+"""The statistics behind a claim's verdict, on plain arrays (cpgexp.paper.claims picks the rows).
 
 Every test returns a `Test`: the one-sided p of the claim, the one-sided p of its opposite,
 an effect size with a bootstrap CI and the n it rests on. Claims that name several pairs or

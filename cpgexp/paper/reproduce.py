@@ -22,7 +22,7 @@ from typing import Iterator
 
 from omegaconf import OmegaConf
 
-from cpgexp.claims import VERDICTS, ClaimsError, ClaimsFile, Result, load_claims
+from cpgexp.paper.claims import VERDICTS, ClaimsError, ClaimsFile, Result, load_claims
 from cpgexp.config import ConfigError
 from cpgexp.executors import run_local, run_submitit
 from cpgexp.resources import conf_dir
@@ -265,7 +265,7 @@ def equivalent_commands(meta: dict, folder: Path) -> list[str]:
 def write_report(folder: Path, claims_file: Path | None = None) -> tuple[Path, list]:
     """report.md and figures/ of a reproduction folder, from its CSVs and the claims file
     (read now: editing a threshold there changes the verdicts without re-simulating)."""
-    from cpgexp.claims import judge_all, read_tables
+    from cpgexp.paper.claims import judge_all, read_tables
     from cpgexp.report import paper_figures
 
     folder = Path(folder)

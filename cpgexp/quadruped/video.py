@@ -18,7 +18,7 @@ from typing import Any, Callable
 import numpy as np
 
 from cpgexp.config import ExperimentConfig
-from cpgexp.metrics import phase_differences
+from cpgexp.quadruped.metrics import phase_differences
 from cpgexp.quadruped.world import Quadruped
 from cpgexp.schema import LEGS
 
