@@ -7,6 +7,7 @@ Every command takes Hydra-style overrides as trailing arguments, e.g.
 from __future__ import annotations
 
 import math
+import signal
 import sys
 from contextlib import contextmanager
 from pathlib import Path
@@ -17,7 +18,9 @@ from rich.console import Console
 from rich.markup import escape
 from rich.table import Table
 
-from cpgexp.config import ConfigError, ExperimentConfig, compose
+from cpgexp import __version__
+from cpgexp.config import ConfigError, ExperimentConfig, compose, compose_executor, split_executor
+from cpgexp.executors import ROWS_DIR, SlurmExecutor
 from cpgexp.results import ResultsError, new_run_dir
 from cpgexp.studies.grid import QUICK
 from cpgexp.studies.study import (Study, check_robot_files, check_trial_robot, check_workers,
@@ -26,7 +29,9 @@ from cpgexp.studies.study import report as report_study
 from cpgexp.studies.train import open_training, report_training, run_training
 
 app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
-                  help="Reproducible CPG + sensory-feedback locomotion experiments in PyBullet.")
+                  context_settings={"help_option_names": ["-h", "--help"]},
+                  help="Reproducible CPG + sensory-feedback locomotion experiments in PyBullet "
+                       "and MuJoCo.")
 # logs and pipes get 120 columns (rich's 80 would abbreviate the summary tables); a real
 # terminal keeps its own width
 console = Console() if sys.stdout.isatty() else Console(width=120)
@@ -49,6 +54,40 @@ def refusals() -> Iterator[None]:
         yield
     except (ConfigError, ResultsError) as exc:
         fail(str(exc))
+
+
+def _print_version(value: bool) -> None:
+    if value:
+        console.print(f"cpgexp {__version__}", highlight=False)
+        raise typer.Exit(0)
+
+
+@app.callback()
+def options(version: bool = typer.Option(False, "--version", is_eager=True,
+                                         callback=_print_version, help="print the version")) -> None:
+    """Reproducible CPG + sensory-feedback locomotion experiments in PyBullet and MuJoCo."""
+
+
+class Terminated(KeyboardInterrupt):
+    """SIGTERM (a scheduler, `kill`): handled exactly as Ctrl-C."""
+
+
+@contextmanager
+def stop_signals() -> Iterator[None]:
+    """SIGTERM raises like Ctrl-C does, once (a second one during the clean-up is ignored)."""
+    def on_term(signum, frame) -> None:
+        signal.signal(signal.SIGTERM, signal.SIG_IGN)
+        raise Terminated()
+
+    try:
+        previous = signal.signal(signal.SIGTERM, on_term)
+    except ValueError:  # not the main thread (a test runner's worker): nothing to install
+        yield
+        return
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
 
 
 def load_config(overrides: list[str] | None) -> ExperimentConfig:
@@ -125,12 +164,12 @@ def run(
     overrides = list(overrides or [])
     if quick:
         overrides = QUICK + overrides
-    size = check_video_options(video, video_size, video_fps)
     cfg = load_saved_config(config, overrides) if config is not None else load_config(overrides)
     if gui and cfg.sim.name != "pybullet":
         fail(f"--gui: sim={cfg.sim.name} has no window; valid with --gui: sim=pybullet")
     if video is not None and cfg.sim.name != "pybullet":
         fail(f"--video: sim={cfg.sim.name} has no camera yet; valid with --video: sim=pybullet")
+    size = check_video_options(video, video_size, video_fps, cfg, video_from)  # imports last
     with refusals():
         check_trial_robot(cfg.to_dict(), "run")
         if video is None:
@@ -148,13 +187,20 @@ def run(
         raise typer.Exit(1)
 
 
-def check_video_options(video: Path | None, size: str, fps: float) -> tuple[int, int]:
-    """The frame size, once the file name, the fps and the [video] extra are checked."""
+def check_video_options(video: Path | None, size: str, fps: float, cfg: ExperimentConfig,
+                        start_s: float) -> tuple[int, int]:
+    """The frame size, once the file name, the fps, the start and (last: it imports) the
+    [video] extra are checked."""
     from cpgexp.video import VideoError, check_video, parse_size
 
     try:
         frame = parse_size(size)
         if video is not None:
+            sim = cfg.sim
+            length = (sim.hold_updates + int(round(sim.duration_s * sim.control_hz))) / sim.control_hz
+            if not 0 <= start_s < length:
+                fail(f"--video-from {start_s:g}: valid: [0, {length:g}) s, the trial's length "
+                     "with its hold")
             check_video(video, fps)
     except VideoError as exc:
         fail(str(exc))
@@ -173,9 +219,6 @@ def record_trial(cfg: ExperimentConfig, out: Path | None, trace: bool, gui: bool
     sim = cfg.sim
     updates = sim.hold_updates + int(round(sim.duration_s * sim.control_hz))
     start = int(round(start_s * sim.control_hz))
-    if not 0 <= start < updates:
-        fail(f"--video-from {start_s:g}: valid: [0, {updates / sim.control_hz:g}) s, "
-             "the trial's length with its hold")
     total = frame_count(updates - start, sim.control_hz, fps)
     progress = Progress(TextColumn(f"[bold]{video.name}"), BarColumn(), MofNCompleteColumn(),
                         TimeElapsedColumn(), TextColumn("ETA"), TimeRemainingColumn(),
@@ -199,27 +242,57 @@ def show_config(overrides: Optional[list[str]] = OverridesArg) -> None:
 
 
 def run_study(command: str, overrides: list[str], trials: int | None, jobs: int | None,
-              executor: str, out: Path | None, resume: Path | None, quick: bool) -> Path:
-    """Open (or resume) a study, run its missing trials under a progress bar, summarise."""
+              executor: str | None, out: Path | None, resume: Path | None, quick: bool,
+              preset: tuple[str, ...] = ()) -> Path:
+    """Open (or resume) a study, run its missing trials under a progress bar, summarise.
+    `preset`: overrides the command always adds (compare-pm-pr's study=pm_vs_pr)."""
+    overrides, executor_overrides = split_executor(overrides)
     with refusals():
-        jobs = check_workers(jobs, executor)
-        study = (resume_study(resume) if resume is not None
-                 else open_study(command, overrides, trials, out, quick))
+        settings = compose_executor(executor, executor_overrides)
+        jobs = check_workers(jobs, settings)
+    if resume is not None:
+        given = [*(overrides if overrides else []), *(["--trials"] if trials is not None else []),
+                 *(["--out"] if out is not None else []), *(["--quick"] if quick else [])]
+        if given:
+            fail(f"--resume {resume} continues the study exactly as it was planned; drop "
+                 f"{' '.join(given)} (only --jobs, --executor and executor.* may change)")
+    with refusals(), console.status("planning") as status:
+        def on_point(index: int, points: int) -> None:
+            if points > 20:
+                status.update(f"planning: grid point {index + 1}/{points}")
+
+        study = (resume_study(resume, command, on_point) if resume is not None
+                 else open_study(command, [*preset, *overrides], trials, out, quick, on_point))
+    hint = f"continue with `cpgexp {study.command} --resume {study.folder}`"
     try:
-        todo = study.pending()
+        with refusals():
+            todo = study.pending()
+        where = (f"{jobs} {settings.name} worker(s)" if settings.name == "local" else
+                 f"Slurm array ({settings.cluster}), {jobs} task(s) at once")
         console.print(f"{study.command}: {len(study.specs)} trials "
-                      f"({len(study.specs) - len(todo)} already done), "
-                      f"{jobs} {executor} worker(s) -> {study.folder}")
-        _run_with_progress(study, todo, jobs, executor)
-        summary, figures = summarise(study.folder, study.swept)
+                      f"({len(study.specs) - len(todo)} already done), {where} -> {study.folder}")
+        study.log(f"{'resume' if resume else 'start'}: {' '.join(sys.argv[1:])}; "
+                  f"{len(todo)} of {len(study.specs)} trials to run on {settings.name}")
+        _run_with_progress(study, todo, jobs, settings, hint)
+        with refusals():
+            summary, figures = summarise(study.folder, study.swept)
+        study.log(f"end: summary.csv written, {len(study.failures)} trial(s) lost their process")
+    except OSError as exc:  # a full disk or a vanished folder while summarising or logging
+        fail(f"{exc.filename or study.folder}: cannot write ({exc.strerror or exc}); every "
+             f"finished row is kept; {hint}")
     finally:
         study.close()
     print_summary(summary, figures, study.swept, study.folder)
+    if study.failures:
+        errors.print(f"{len(study.failures)} trial(s) lost their worker process and are error "
+                     f"rows ({study.failures[0]}); see {study.folder / 'study.log'}",
+                     highlight=False)
     return study.folder
 
 
-def _run_with_progress(study: Study, todo: list, jobs: int, executor: str) -> None:
-    """Run the pending trials under a progress bar; Ctrl-C keeps every row saved so far."""
+def _run_with_progress(study: Study, todo: list, jobs: int, settings, hint: str) -> None:
+    """Run the pending trials under a progress bar. Ctrl-C, SIGTERM and a failed write keep
+    every row saved so far and end in one line saying how to resume."""
     from rich.progress import (BarColumn, MofNCompleteColumn, Progress, TextColumn,
                                TimeElapsedColumn, TimeRemainingColumn)
 
@@ -227,18 +300,28 @@ def _run_with_progress(study: Study, todo: list, jobs: int, executor: str) -> No
     progress = Progress(TextColumn("[bold]trials"), BarColumn(), MofNCompleteColumn(),
                         TextColumn("success {task.fields[rate]}"), TimeElapsedColumn(),
                         TextColumn("ETA"), TimeRemainingColumn(), console=console)
-    with progress:
+    with progress, stop_signals():
         task = progress.add_task("trials", total=len(todo), rate="—")
         try:
-            for row in study.run(todo, jobs, executor):
+            for row in study.run(todo, jobs, settings):
                 done += 1
                 successes += bool(row.get("success"))
                 progress.update(task, advance=1, rate=f"{successes}/{done}")
-        except KeyboardInterrupt:
+        except KeyboardInterrupt as exc:
             progress.stop()
-            errors.print(f"interrupted: {done} new rows saved; continue with "
-                         f"`cpgexp {study.command} --resume {study.folder}`")
-            raise typer.Exit(130)
+            why = "SIGTERM" if isinstance(exc, Terminated) else "Ctrl-C"
+            study.log(f"stopped by {why}: {done} new rows saved")
+            running = (f"; submitted tasks keep running and leave their rows in "
+                       f"{study.folder / ROWS_DIR}, which --resume collects"
+                       if isinstance(settings, SlurmExecutor) else "")
+            errors.print(f"interrupted ({why}): {done} new rows saved{running}; {hint}",
+                         highlight=False, soft_wrap=True)
+            raise typer.Exit(143 if isinstance(exc, Terminated) else 130)
+        except (ResultsError, OSError) as exc:  # a full disk, a file size limit
+            progress.stop()
+            study.log(f"stopped: {exc}")
+            fail(f"{exc if isinstance(exc, ResultsError) else exc.strerror}; {done} new rows "
+                 f"saved; {hint}")
 
 
 def print_summary(summary, figures: list[Path], swept: list[str], folder: Path) -> None:
@@ -266,8 +349,10 @@ def print_summary(summary, figures: list[Path], swept: list[str], folder: Path) 
 
 
 TrialsOpt = typer.Option(None, "--trials", help="seeds per grid point (default: preset or 15)")
-JobsOpt = typer.Option(None, "--jobs", help="worker processes (default: all cores)")
-ExecutorOpt = typer.Option("local", "--executor", help="local | submitit")
+JobsOpt = typer.Option(None, "--jobs", help="local worker processes (default: all cores)")
+ExecutorOpt = typer.Option(None, "--executor",
+                           help="local (default) | slurm: the same as the override executor=NAME; "
+                                "settings as executor.KEY=VALUE (conf/executor/)")
 OutOpt = typer.Option(None, "--out", help="write results exactly here")
 ResumeOpt = typer.Option(None, "--resume", help="continue the study saved in this folder")
 QuickOpt = typer.Option(False, "--quick", help="5 s trials (smoke runs, CI)")
@@ -275,7 +360,7 @@ QuickOpt = typer.Option(False, "--quick", help="5 s trials (smoke runs, CI)")
 
 @app.command()
 def sweep(overrides: Optional[list[str]] = OverridesArg, trials: Optional[int] = TrialsOpt,
-          jobs: Optional[int] = JobsOpt, executor: str = ExecutorOpt,
+          jobs: Optional[int] = JobsOpt, executor: Optional[str] = ExecutorOpt,
           out: Optional[Path] = OutOpt, resume: Optional[Path] = ResumeOpt,
           quick: bool = QuickOpt) -> None:
     """A grid from comma lists / range(a,b,step) in the overrides x --trials seeds.
@@ -287,12 +372,12 @@ def sweep(overrides: Optional[list[str]] = OverridesArg, trials: Optional[int] =
 
 @app.command("compare-pm-pr")
 def compare_pm_pr(overrides: Optional[list[str]] = OverridesArg, trials: Optional[int] = TrialsOpt,
-                  jobs: Optional[int] = JobsOpt, executor: str = ExecutorOpt,
+                  jobs: Optional[int] = JobsOpt, executor: Optional[str] = ExecutorOpt,
                   out: Optional[Path] = OutOpt, resume: Optional[Path] = ResumeOpt,
                   quick: bool = QuickOpt) -> None:
     """The paper's study: PM (γ=0.36) vs PR (F_t=0.64) in S1-S4 (Fig. 7-11)."""
-    run_study("compare-pm-pr", ["study=pm_vs_pr"] + list(overrides or []), trials, jobs, executor,
-              out, resume, quick)
+    run_study("compare-pm-pr", list(overrides or []), trials, jobs, executor, out, resume, quick,
+              preset=("study=pm_vs_pr",))
 
 
 ClaimsOpt = typer.Option(None, "--claims", help="a claims file instead of conf/paper/<paper>.yaml")
@@ -300,7 +385,7 @@ ClaimsOpt = typer.Option(None, "--claims", help="a claims file instead of conf/p
 
 @app.command()
 def robustness(overrides: Optional[list[str]] = OverridesArg, trials: Optional[int] = TrialsOpt,
-               jobs: Optional[int] = JobsOpt, executor: str = ExecutorOpt,
+               jobs: Optional[int] = JobsOpt, executor: Optional[str] = ExecutorOpt,
                out: Optional[Path] = OutOpt, resume: Optional[Path] = ResumeOpt,
                quick: bool = QuickOpt) -> None:
     """One perturbation's size (push, payload, slope, rough, steps) x none/PM/PR/Tegotae, 10
@@ -309,11 +394,13 @@ def robustness(overrides: Optional[list[str]] = OverridesArg, trials: Optional[i
 
     from cpgexp.studies.robustness import robustness_grid
 
-    grid = list(overrides or [])
+    grid, executor_overrides = split_executor(list(overrides or []))
     if resume is None:
         with refusals():
             grid = robustness_grid(grid)
-    folder = run_study("robustness", grid, trials or 10, jobs, executor, out, resume, quick)
+        trials = trials if trials is not None else 10
+    folder = run_study("robustness", grid + executor_overrides, trials, jobs, executor, out,
+                       resume, quick)
     if (folder / "margins.csv").is_file():
         console.print(pd.read_csv(folder / "margins.csv").to_string(index=False))
 
@@ -336,7 +423,9 @@ def report(folder: Path = typer.Argument(..., help="a results folder of sweep/co
             fail(f"--claims applies to a reproduction folder; {folder} has no {REPRODUCE_FILE}")
         figures = report_training(folder)
         if figures is None:
-            summary, figures, swept = report_study(folder)
+            summary, figures, swept, note = report_study(folder)
+            if note:
+                errors.print(f"warning: {note}", highlight=False, soft_wrap=True)
             print_summary(summary, figures, swept, folder)
             return
     console.print(f"figures: {', '.join(str(p) for p in figures)}")
@@ -367,8 +456,10 @@ def reproduce(paper: str = typer.Argument(..., help="pm-pr | looper | biped"),
     to every study inside; `--resume DIR` runs only what is missing."""
     from cpgexp.reproduce import open_reproduction, resume_reproduction, write_report
 
+    overrides, executor_overrides = split_executor(list(overrides or []))
     with refusals():
-        jobs = check_workers(jobs, executor)
+        settings = compose_executor(executor, executor_overrides)
+        jobs = check_workers(jobs, settings)
         if resume is not None:
             if overrides or trials is not None or quick:
                 fail(f"--resume {resume} continues the reproduction as it was started; drop "
@@ -383,15 +474,16 @@ def reproduce(paper: str = typer.Argument(..., help="pm-pr | looper | biped"),
         total = sum(r.total for r in repro.runs)
         pending = sum(r.pending for r in repro.runs)
         console.print(f"reproduce {repro.paper}: {len(repro.runs)} runs, {total} units "
-                      f"({total - pending} already done), {jobs} {executor} worker(s) -> {repro.folder}")
+                      f"({total - pending} already done), {jobs} {settings.name} worker(s) -> {repro.folder}")
         import shlex
 
         options = [*(["--quick"] if quick else []), *(["--trials", str(trials)] if trials else []),
-                   "--jobs", str(jobs), "--executor", executor,
+                   "--jobs", str(jobs), "--executor", settings.name,
                    *(["--out", str(out)] if out else []), *(["--resume", str(resume)] if resume else []),
                    *(["--claims", str(claims)] if claims else [])]
-        command = shlex.join(["cpgexp", "reproduce", paper, *options, *(overrides or [])])
-        _reproduce_with_progress(repro, jobs, executor, command)
+        command = shlex.join(["cpgexp", "reproduce", paper, *options, *overrides,
+                              *executor_overrides])
+        _reproduce_with_progress(repro, jobs, settings, command)
     finally:
         repro.close()
     with refusals():
@@ -399,7 +491,7 @@ def reproduce(paper: str = typer.Argument(..., help="pm-pr | looper | biped"),
     print_verdicts(results, path)
 
 
-def _reproduce_with_progress(repro, jobs: int, executor: str, command: str) -> None:
+def _reproduce_with_progress(repro, jobs: int, executor, command: str) -> None:
     """One progress line per study (or seed) and one overall line with the ETA."""
     from rich.progress import (BarColumn, MofNCompleteColumn, Progress, TextColumn,
                                TimeElapsedColumn, TimeRemainingColumn)

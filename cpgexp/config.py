@@ -11,20 +11,30 @@ the valid choices.
 from __future__ import annotations
 
 import dataclasses
+import difflib
 import hashlib
 import json
 import math
+import re
 from dataclasses import dataclass, field
 from typing import Any
 
 from omegaconf import DictConfig, OmegaConf
-from omegaconf.errors import OmegaConfBaseException
+from omegaconf.errors import ConfigKeyError, OmegaConfBaseException
 
 from cpgexp.metrics import CONVERGENCE_METHODS, GAITS, PROFILES
 from cpgexp.resources import conf_dir
 from cpgexp.schema import SCHEMAS, ConfigError, MetricsConfig, PerturbationConfig, TerrainConfig
 
 TOP_LEVEL = ("metrics", "seed")
+# Hydra's own settings: cpgexp composes with Hydra's grammar but runs nothing through Hydra
+HYDRA_EQUIVALENTS = {"hydra.run.dir": "--out DIR", "hydra.sweep.dir": "--out DIR",
+                     "hydra.launcher": "executor=slurm (docs/cluster.md)",
+                     "hydra/launcher": "executor=slurm (docs/cluster.md)",
+                     "hydra.job_logging": "the study folder's study.log",
+                     "hydra/job_logging": "the study folder's study.log",
+                     "hydra.mode": "`cpgexp sweep` for a multirun"}
+EXECUTOR_GROUP = "executor"
 # groups added after studies were saved: a config without them means their default, and at
 # their default they are left out of the trial key, so every earlier trial keeps its key
 OPTIONAL_GROUPS = {"perturbation": PerturbationConfig, "terrain": TerrainConfig}
@@ -81,6 +91,63 @@ def _one_line(exc: BaseException) -> str:
     return text
 
 
+def valid_keys(schema: type) -> list[str]:
+    return [f.name for f in dataclasses.fields(schema)]
+
+
+def unknown_key(where: str, key: str, schema: type) -> ConfigError:
+    """A misspelt or unknown key: its valid neighbours and the closest one."""
+    keys = valid_keys(schema)
+    close = difflib.get_close_matches(key, keys, n=1)
+    hint = f"did you mean {where}.{close[0]}? " if close else ""
+    return ConfigError(f"{where}.{key}: not a key of {where} ({schema.__name__}); {hint}"
+                       f"valid: {', '.join(keys)}")
+
+
+def _schema_named(name: str) -> type | None:
+    for options in SCHEMAS.values():
+        for schema in options.values():
+            if schema.__name__ == name:
+                return schema
+    return MetricsConfig if name == MetricsConfig.__name__ else None
+
+
+def _composition_error(exc: BaseException) -> ConfigError:
+    """Hydra's message in one line, with hints that work in cpgexp (not --multirun, not +key)."""
+    text = _one_line(exc)
+    missing = re.search(r"Key '([^']+)' not in '(\w+)'.*?full_key: ([\w.]+)", text)
+    if missing and _schema_named(missing.group(2)) is not None:
+        where = missing.group(3).rsplit(".", 1)[0]
+        return unknown_key(where, missing.group(1), _schema_named(missing.group(2)))
+    sweep = re.search(r"Ambiguous value for argument '([^']+)'", text)
+    if sweep:
+        return ConfigError(f"{sweep.group(1)!r} is a sweep (a comma list); this command takes one "
+                           f"value per key: run the sweep with `cpgexp sweep {sweep.group(1)}`, "
+                           "or quote it as a list key=[a,b]")
+    return ConfigError(text.replace("add --multirun to your command line",
+                                    "use `cpgexp sweep` (cpgexp has no --multirun)"))
+
+
+def check_overrides(overrides: list[str] | tuple[str, ...]) -> None:
+    """Refuse what Hydra would accept but cpgexp never uses: one line naming our equivalent."""
+    if isinstance(overrides, str):
+        raise ConfigError(f"overrides={overrides!r} is a string; valid: a list of strings, "
+                          f"e.g. [{overrides.split()[0]!r}]" if overrides.split() else
+                          "overrides='' is a string; valid: a list of strings")
+    for text in overrides:
+        if not isinstance(text, str):
+            raise ConfigError(f"override {text!r} is not a string; valid: 'key=value' strings")
+        key = text.lstrip("+~").split("=", 1)[0]
+        if key == "hydra" or key.startswith(("hydra.", "hydra/")):
+            found = [v for k, v in HYDRA_EQUIVALENTS.items() if key.startswith(k)]
+            equivalent = found[0] if found else "--out DIR for folders, executor=slurm for launchers"
+            raise ConfigError(f"{text!r} is a Hydra setting, which cpgexp does not use; the "
+                              f"cpgexp equivalent: {equivalent}")
+        if key.split(".", 1)[0] == EXECUTOR_GROUP:
+            raise ConfigError(f"{text!r}: the executor is not part of a trial's config; it is "
+                              "chosen on sweep, compare-pm-pr, robustness and reproduce")
+
+
 def _instantiate(group: str, node: DictConfig) -> Any:
     options = SCHEMAS[group]
     name = node.get("name")
@@ -91,6 +158,8 @@ def _instantiate(group: str, node: DictConfig) -> Any:
         return OmegaConf.to_object(merged)
     except OmegaConfBaseException as exc:  # unknown key or wrong type (before ValueError:
         key = getattr(exc, "full_key", None) or getattr(exc, "key", None)  # it subclasses it)
+        if isinstance(exc, ConfigKeyError) and key:
+            raise unknown_key(group, str(key).rsplit(".", 1)[-1], options[name]) from None
         where = f"{group}.{key}" if key else group
         raise ConfigError(f"{where}: {_first_line(exc)}") from None
     except ValueError as exc:  # range checks; name the group the user typed, not the class
@@ -141,8 +210,8 @@ def from_dict(data: dict[str, Any]) -> ExperimentConfig:
             raise ConfigError(f"metrics.{key}={getattr(metrics, key)!r} is unknown; "
                               f"valid: {', '.join(valid)}")
     seed = data.get("seed", 0)
-    if not isinstance(seed, int) or isinstance(seed, bool):
-        raise ConfigError(f"seed={seed!r} is not an integer")
+    if not isinstance(seed, int) or isinstance(seed, bool) or seed < 0:
+        raise ConfigError(f"seed={seed!r}: valid: an integer >= 0 (numpy's seeds)")
     if parts["feedback"].name == "tegotae" and getattr(parts["robot"], "stance_phase_deg", 0) is None:
         raise ConfigError("feedback=tegotae needs the stance phase of a designed motor map; "
                           "valid: robot.stance_phase_deg set (not null)")
@@ -156,10 +225,51 @@ def compose(overrides: list[str] | tuple[str, ...] = ()) -> ExperimentConfig:
     from hydra.errors import HydraException
     from omegaconf.errors import OmegaConfBaseException as OmegaError
 
+    check_overrides(overrides)
     register_schemas()
     try:
         with initialize_config_dir(config_dir=str(conf_dir()), version_base="1.3"):
             raw = hydra_compose(config_name="config", overrides=list(overrides))
     except (HydraException, OmegaError) as exc:
-        raise ConfigError(_one_line(exc)) from None
-    return from_dict(OmegaConf.to_container(raw, resolve=True))
+        raise _composition_error(exc) from None
+    try:
+        data = OmegaConf.to_container(raw, resolve=True)
+    except OmegaError as exc:  # an interpolation (${...}) that does not resolve
+        where = getattr(exc, "full_key", None) or "an override"
+        raise ConfigError(f"{where}: cannot resolve the interpolation ({_first_line(exc)}); "
+                          "give a plain value") from None
+    return from_dict(data)
+
+
+def compose_executor(name: str | None, overrides: list[str]) -> Any:
+    """The executor settings: conf/executor/<name>.yaml with `executor.KEY=VALUE` overrides.
+    `--executor NAME` (name) and an `executor=NAME` override choose the same thing."""
+    from cpgexp.executors import EXECUTORS
+
+    picked = [o.split("=", 1)[1] for o in overrides if o.startswith(f"{EXECUTOR_GROUP}=")]
+    choice = picked[-1] if picked else (name or "local")
+    if picked and name is not None and name != choice:
+        raise ConfigError(f"--executor {name} and executor={choice} disagree; give one of them")
+    if choice not in EXECUTORS:
+        raise ConfigError(f"executor {choice!r} is unknown; valid: {', '.join(EXECUTORS)}")
+    prefix = f"{EXECUTOR_GROUP}."
+    dotted = [o[len(prefix):] for o in overrides if o.startswith(prefix)]
+    schema = EXECUTORS[choice]
+    try:
+        merged = OmegaConf.merge(OmegaConf.structured(schema),
+                                 OmegaConf.load(conf_dir() / EXECUTOR_GROUP / f"{choice}.yaml"),
+                                 OmegaConf.from_dotlist(dotted))
+        return OmegaConf.to_object(merged)
+    except ConfigKeyError as exc:
+        raise unknown_key(EXECUTOR_GROUP, str(getattr(exc, "key", "")), schema) from None
+    except OmegaConfBaseException as exc:
+        raise ConfigError(f"executor.{getattr(exc, 'full_key', '')}: {_first_line(exc)}") from None
+    except ValueError as exc:  # range checks in __post_init__
+        raise ConfigError(" ".join(str(exc).split())) from None
+
+
+def split_executor(overrides: list[str]) -> tuple[list[str], list[str]]:
+    """(trial overrides, executor overrides): the executor never enters a trial's config."""
+    ours = [o for o in overrides if isinstance(o, str)
+            and o.split("=", 1)[0].split(".", 1)[0] == EXECUTOR_GROUP]
+    return [o for o in overrides if o not in ours], ours

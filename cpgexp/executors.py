@@ -1,32 +1,92 @@
-"""Where trials run: a local pool of worker processes, or submitit (Slurm, or its local executor).
+"""Where trials run: a local pool of worker processes, or Slurm job arrays through submitit.
 
 Both take picklable trial specs and yield result rows as trials finish, so the caller can
-append each row to disk immediately. Each worker process creates its own PyBullet DIRECT
-client per trial; nothing simulator-related crosses a process boundary.
+append each row to disk immediately. A trial whose process dies (a killed worker, a failed or
+timed-out Slurm task) becomes the row `failed(spec, why)` gives; every other trial goes on.
+Nothing simulator-related crosses a process boundary.
 """
 
 from __future__ import annotations
 
-import concurrent.futures as cf
 import multiprocessing
+import multiprocessing.connection
 import os
 import signal
 import sys
 import time
+from collections import deque
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, Iterator, Sequence
 
-EXECUTORS = ("local", "submitit")
+from cpgexp.results import arrived_rows, write_row_file
+
+ROWS_DIR = "rows"  # where cluster tasks leave their rows for the driver
+Worker = Callable[[dict], dict]
+Failed = Callable[[dict, str], dict]
+START_METHODS = ("auto", "fork", "spawn", "forkserver")
 
 
-def _run_batch(worker: Callable[[dict], dict], specs: Sequence[dict]) -> list[dict]:
-    return [worker(spec) for spec in specs]
+@dataclass
+class LocalExecutor:
+    """Worker processes on this machine (conf/executor/local.yaml)."""
+
+    name: str = "local"
+    # auto: fork on Linux (no re-import per worker), spawn elsewhere (macOS, Windows)
+    start_method: str = "auto"
+    retries: int = 1  # a trial whose worker died runs again this many times, then is an error row
+
+    def __post_init__(self) -> None:
+        if self.start_method not in START_METHODS:
+            raise ValueError(f"executor.start_method={self.start_method!r} is unknown; "
+                             f"valid: {', '.join(START_METHODS)}")
+        if self.retries < 0:
+            raise ValueError(f"executor.retries={self.retries}: must be at least 0")
+
+
+@dataclass
+class SlurmExecutor:
+    """A Slurm job array through submitit (conf/executor/slurm.yaml); cluster=local runs the
+    same tasks as local processes (submitit's local executor: tests, a workstation)."""
+
+    name: str = "slurm"
+    cluster: str = "slurm"
+    partition: str | None = None
+    time_min: int = 60  # per task
+    mem: str | None = "2G"
+    cpus: int = 1
+    account: str | None = None
+    qos: str | None = None
+    array_parallelism: int = 32  # tasks running at once (Slurm's --array=...%N)
+    trials_per_task: int = 1  # trials last seconds: group them when the queue is slow
+    log_folder: str = "slurm"  # under the study folder unless absolute
+    setup: list[str] = field(default_factory=list)  # shell lines run before each task
+    poll_s: float = 1.0  # how often the driver looks for arrived rows
+
+    def __post_init__(self) -> None:
+        if self.cluster not in ("slurm", "local"):
+            raise ValueError(f"executor.cluster={self.cluster!r} is unknown; valid: slurm, local")
+        for key in ("time_min", "cpus", "array_parallelism", "trials_per_task"):
+            if getattr(self, key) < 1:
+                raise ValueError(f"executor.{key}={getattr(self, key)}: must be at least 1")
+        if self.poll_s <= 0:
+            raise ValueError(f"executor.poll_s={self.poll_s}: must be positive")
+
+
+EXECUTORS = {"local": LocalExecutor, "slurm": SlurmExecutor}
+Executor = LocalExecutor | SlurmExecutor
+
+
+def start_method(chosen: str) -> str:
+    if chosen != "auto":
+        return chosen
+    return "fork" if sys.platform.startswith("linux") else "spawn"
 
 
 def _end_with_parent(parent: int) -> None:
-    """Pool initializer: the worker ends when the study process ends, even by SIGKILL. A
-    forked worker shares the parent's open files, the folder lock among them, so an orphan
-    would keep the lock (refusing --resume) and wait forever for work (Linux: PR_SET_PDEATHSIG)."""
+    """The worker ends when the study process ends, even by SIGKILL. A forked worker shares
+    the parent's open files, the folder lock among them, so an orphan would keep the lock
+    (Linux: PR_SET_PDEATHSIG; elsewhere spawn is used, whose workers see their pipe close)."""
     if sys.platform.startswith("linux"):
         import ctypes
 
@@ -35,45 +95,182 @@ def _end_with_parent(parent: int) -> None:
         os._exit(1)
 
 
-def run_local(worker: Callable[[dict], dict], specs: Sequence[dict], jobs: int) -> Iterator[dict]:
-    """Rows in completion order from `jobs` worker processes (forked: no re-import cost)."""
+def _serve(worker: Worker, conn: multiprocessing.connection.Connection, parent: int) -> None:
+    """A worker process: run each spec sent, send back its row, until told to stop."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the driver's to handle
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)  # a fork copies the driver's handler
+    _end_with_parent(parent)
+    while True:
+        try:
+            task = conn.recv()
+        except (EOFError, OSError):
+            return
+        if task is None:
+            return
+        index, spec = task
+        try:
+            conn.send((index, worker(spec), None))
+        except Exception as exc:  # a worker that raises: its trial is an error row
+            conn.send((index, None, f"{type(exc).__name__}: {exc}"))
+
+
+class _Pool:
+    """`jobs` worker processes, one trial each at a time, so a dead one names its trial."""
+
+    def __init__(self, worker: Worker, jobs: int, method: str) -> None:
+        self.worker, self.context = worker, multiprocessing.get_context(method)
+        self.slots = [self._start() for _ in range(jobs)]
+        self.busy: dict[int, int] = {}  # slot -> spec index
+
+    def _start(self) -> tuple:
+        ours, theirs = self.context.Pipe()
+        process = self.context.Process(target=_serve, args=(self.worker, theirs, os.getpid()),
+                                       daemon=True)
+        process.start()
+        theirs.close()
+        return process, ours
+
+    def restart(self, slot: int) -> None:
+        process, conn = self.slots[slot]
+        conn.close()
+        process.join(timeout=1)
+        self.slots[slot] = self._start()
+
+    def close(self) -> None:
+        for process, conn in self.slots:
+            if process.is_alive():
+                process.terminate()  # an in-flight trial is dropped; a resume runs it again
+            conn.close()
+        for process, _ in self.slots:
+            process.join(timeout=5)
+
+
+def error_row(spec: dict, why: str) -> dict:
+    """The row of a trial whose process died, when the caller gives no better one."""
+    return {**spec, "status": "error", "error": why, "success": False}
+
+
+def run_trials(worker: Worker, specs: Sequence[dict], keys: Sequence[str], jobs: int,
+               executor: Executor | str, folder: Path, failed: Failed = error_row) -> Iterator[dict]:
+    """Rows of `specs` (identified by `keys`) on the chosen executor, as they finish."""
+    settings = EXECUTORS[executor]() if isinstance(executor, str) else executor
+    if isinstance(settings, LocalExecutor):
+        return run_local(worker, specs, jobs, failed, settings)
+    return run_slurm(worker, specs, keys, failed, settings, folder, folder / ROWS_DIR)
+
+
+def run_local(worker: Worker, specs: Sequence[dict], jobs: int, failed: Failed = error_row,
+              settings: LocalExecutor | None = None) -> Iterator[dict]:
+    """Rows in completion order from `jobs` worker processes. A worker that dies costs only
+    its own trial: it runs again (settings.retries times), then is the row `failed` gives."""
+    settings = settings or LocalExecutor()
     if jobs == 1:
         for spec in specs:
             yield worker(spec)
         return
-    context = multiprocessing.get_context("fork")
-    pool = cf.ProcessPoolExecutor(max_workers=jobs, mp_context=context,
-                                  initializer=_end_with_parent, initargs=(os.getpid(),))
-    futures = [pool.submit(worker, spec) for spec in specs]
+    pool = _Pool(worker, min(jobs, len(specs)), start_method(settings.start_method))
+    todo, deaths = deque(range(len(specs))), [0] * len(specs)
     try:
-        for future in cf.as_completed(futures):
-            yield future.result()
-    finally:  # on Ctrl-C or an early stop: drop queued trials, let running ones end
-        pool.shutdown(wait=True, cancel_futures=True)
+        while todo or pool.busy:
+            for slot in range(len(pool.slots)):
+                if todo and slot not in pool.busy:
+                    pool.busy[slot] = todo.popleft()
+                    pool.slots[slot][1].send((pool.busy[slot], specs[pool.busy[slot]]))
+            waits = {}
+            for slot in pool.busy:
+                process, conn = pool.slots[slot]
+                waits[conn], waits[process.sentinel] = slot, slot
+            for ready in multiprocessing.connection.wait(list(waits)):
+                slot = waits[ready]
+                if slot not in pool.busy:  # its pipe and its sentinel both fired
+                    continue
+                conn = pool.slots[slot][1]
+                if conn.poll():
+                    index, row, error = conn.recv()
+                    del pool.busy[slot]
+                    yield row if error is None else failed(specs[index], error)
+                    continue
+                index = pool.busy.pop(slot)  # the process ended without an answer
+                code = pool.slots[slot][0].exitcode
+                pool.restart(slot)
+                deaths[index] += 1
+                if deaths[index] <= settings.retries:
+                    todo.appendleft(index)
+                else:
+                    yield failed(specs[index], f"worker process died (exit code {code}) "
+                                               f"{deaths[index]} times running this trial")
+    finally:
+        pool.close()
 
 
-def run_submitit(worker: Callable[[dict], dict], specs: Sequence[dict], jobs: int, folder: Path,
-                 cluster: str | None = None, timeout_min: int = 60) -> Iterator[dict]:
-    """Rows from `jobs` submitit jobs, each running a batch of trials.
+def _slurm_task(worker: Worker, specs: list[dict], keys: list[str], rows: str) -> int:
+    """One array task: run its trials, each row written into the study folder as it ends."""
+    for spec, key in zip(specs, keys):
+        write_row_file(Path(rows), key, worker(spec))
+    return len(specs)
 
-    Trials last about a second, so one job per trial would cost more than the trial: the
-    specs are dealt round-robin into `jobs` batches. `cluster=None` lets submitit choose
-    (Slurm when available); "local" runs the jobs as local processes (used in the tests).
+
+def _one_line(exc: BaseException) -> str:
+    lines = [line.strip() for line in str(exc).strip().splitlines() if line.strip()]
+    return f"{type(exc).__name__}: {lines[-1] if lines else ''}"[:300]
+
+
+def run_slurm(worker: Worker, specs: Sequence[dict], keys: Sequence[str], failed: Failed,
+              settings: SlurmExecutor, folder: Path, rows: Path) -> Iterator[dict]:
+    """Rows from a submitit job array as they arrive in `rows` (one file per trial, written
+    by the task itself, so a stopped driver loses nothing: a resume collects the files).
+
+    Slurm gets one array of every task (array_parallelism at once) and runs it without the
+    driver; the local cluster has no queue, so tasks are submitted array_parallelism at a time.
     """
     import submitit
 
-    executor = submitit.AutoExecutor(folder=str(folder), cluster=cluster)
-    executor.update_parameters(timeout_min=timeout_min, cpus_per_task=1)
-    batches = [list(specs[i::jobs]) for i in range(min(jobs, len(specs)))]
-    pending = [executor.submit(_run_batch, worker, batch) for batch in batches]
-    try:
-        while pending:
-            done = [job for job in pending if job.done()]
-            for job in done:
-                pending.remove(job)
-                yield from job.result()
-            if not done:
-                time.sleep(0.2)
-    finally:
-        for job in pending:
-            job.cancel(check=False)
+    logs = Path(settings.log_folder)
+    executor = submitit.AutoExecutor(folder=str(logs if logs.is_absolute() else folder / logs),
+                                     cluster=settings.cluster)
+    executor.update_parameters(
+        timeout_min=settings.time_min, cpus_per_task=settings.cpus, name="cpgexp",
+        slurm_partition=settings.partition, slurm_mem=settings.mem,
+        slurm_account=settings.account, slurm_qos=settings.qos,
+        slurm_array_parallelism=settings.array_parallelism, slurm_setup=list(settings.setup))
+    step = settings.trials_per_task
+    chunks = [(list(specs[i:i + step]), list(keys[i:i + step])) for i in range(0, len(specs), step)]
+    waiting = deque(chunks)
+    running: list[tuple] = []
+    seen: set[str] = set()
+
+    def submit() -> None:
+        if settings.cluster == "slurm":
+            batch = list(waiting)
+            waiting.clear()
+        else:
+            batch = [waiting.popleft() for _ in range(min(len(waiting),
+                                                          settings.array_parallelism - len(running)))]
+        if batch:
+            jobs = executor.map_array(_slurm_task, [worker] * len(batch), [c[0] for c in batch],
+                                      [c[1] for c in batch], [str(rows)] * len(batch))
+            running.extend(zip(jobs, batch))
+
+    submit()
+    while running or waiting:
+        for key, row in arrived_rows(rows):
+            if key not in seen:
+                seen.add(key)
+                yield row
+        for job, (chunk, chunk_keys) in list(running):
+            if not job.done():
+                continue
+            running.remove((job, (chunk, chunk_keys)))
+            finished = {key for key, _ in arrived_rows(rows)} | seen
+            lost = [(s, k) for s, k in zip(chunk, chunk_keys) if k not in finished]
+            if lost:
+                why = _one_line(job.exception() or RuntimeError("ended without its rows"))
+                for spec, key in lost:
+                    seen.add(key)
+                    yield failed(spec, f"slurm task {job.job_id} failed: {why}")
+        submit()
+        time.sleep(settings.poll_s)
+    for key, row in arrived_rows(rows):
+        if key not in seen:
+            seen.add(key)
+            yield row

@@ -12,6 +12,7 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 from omegaconf import OmegaConf  # noqa: E402
 
+from cpgexp.results import read_trials  # noqa: E402
 from cpgexp.schema import LEGS, MetricsConfig  # noqa: E402
 
 
@@ -124,7 +125,7 @@ def draw_study(folder: Path) -> list[Path]:
     figures = folder / "figures"
     figures.mkdir(exist_ok=True)
     summary = pd.read_csv(folder / "summary.csv")
-    trials = pd.read_csv(folder / "trials.csv")
+    trials, _ = read_trials(folder / "trials.csv")
     meta = OmegaConf.load(folder / "study.yaml") if (folder / "study.yaml").exists() else {}
     drawn = []
     swept = list(meta.get("swept", []))

@@ -24,7 +24,7 @@ from omegaconf import OmegaConf
 
 from cpgexp.claims import ClaimsError, ClaimsFile, load_claims
 from cpgexp.config import ConfigError
-from cpgexp.executors import run_local, run_submitit
+from cpgexp.executors import run_trials
 from cpgexp.resources import conf_dir
 from cpgexp.results import (FolderLock, ResultsError, check_new_folder, columns_for,
                             complete_trial_keys, git_commit, new_run_dir, read_folder_file)
@@ -80,7 +80,7 @@ class Reproduction:
         started = time.time()
         invocation = {"argv": command,
                       "started": time.strftime("%Y-%m-%d %H:%M:%S UTC", time.gmtime(started)),
-                      "jobs": jobs, "executor": executor, "wall_s": 0.0}
+                      "jobs": jobs, "executor": getattr(executor, "name", executor), "wall_s": 0.0}
         self.meta["invocations"].append(invocation)
         try:
             if self.claims.kind == "studies":
@@ -114,8 +114,8 @@ class Reproduction:
                     shutil.rmtree(seed_dir)
                 todo.append({"out": str(seed_dir), "quick": self.quick, "name": run.name,
                              "overrides": run.overrides, "log": str(self.folder / f"{run.name}.log")})
-        rows = (run_local(train_seed, todo, jobs) if executor == "local"
-                else run_submitit(train_seed, todo, jobs, self.folder / "submitit"))
+        rows = run_trials(train_seed, todo, [spec["name"] for spec in todo], jobs, executor,
+                          self.folder)
         for row in rows:
             yield row["name"], row
 

@@ -3,15 +3,19 @@
 from __future__ import annotations
 
 import csv
-import fcntl
+import dataclasses
 import io
+import json
 import math
 import os
 import re
 import subprocess
 import time
+import typing
 from pathlib import Path
-from typing import Iterable
+from typing import Iterable, Mapping
+
+import filelock
 
 from cpgexp.resources import source_checkout
 
@@ -31,6 +35,20 @@ RESULT_FILES = ("trials.csv", "config.yaml", "summary.csv")
 LOCK_FILE = ".lock"
 STATUSES = ("ok", "fell", "diverged", "error")
 TRIAL_KEY = re.compile(r"[0-9a-f]{12}")
+# the type of every column that is not free text (a column not named here is text); a row is
+# checked against these on resume and read with them by report
+COLUMN_TYPES: dict[str, type] = {
+    "seed": int, "converged": bool, "convergence_time_s": float, "success": bool,
+    "phase_deviation": float, "cot": float, "distance_m": float, "speed_mps": float,
+    "phi12": float, "phi13": float, "phi14": float, "wall_s": float, "touch_s": float,
+    "orbit_offset_max": float, "forward_m": float, "target_distance_rad": float,
+    "cpg_period_s": float, "load_phase_RH": float, "load_phase_LF": float, "load_phase_LH": float,
+    "load_coherence": float, "grf_RF": float, "grf_RH": float, "grf_LF": float, "grf_LH": float,
+    "perturbation_size": float, "fault_s": float, "recovery_s": float, "recovered": bool,
+    "fell_after": bool, "distance_after_m": float,
+}
+# identifiers: read as text even when every value looks like a number (a commit 596900)
+TEXT_COLUMNS = ("study", "trial_key", "commit", "version", "error", "not_converged_why")
 
 
 class ResultsError(ValueError):
@@ -98,31 +116,23 @@ def read_folder_file(folder: Path, name: str, what: str, parse) -> dict:
 class FolderLock:
     """An exclusive lock on a results folder for as long as this process writes it, so a
     second process (a resume, a report) is refused instead of interleaving rows. The OS
-    drops it when the process ends, so a killed study leaves no stale lock."""
+    drops it when the process ends, so a killed study leaves no stale lock. filelock keeps
+    it portable (flock on POSIX, msvcrt on Windows); acquiring never changes the file."""
 
     def __init__(self, folder: Path) -> None:
         self.path = folder / LOCK_FILE
+        self._lock = filelock.FileLock(str(self.path), timeout=0)
         try:
-            self._file = self.path.open("a+")
+            self._lock.acquire()
+        except filelock.Timeout:
+            raise ResultsError(f"{folder} is being written by another cpgexp process; wait for "
+                               "it to end or choose another folder") from None
         except OSError as exc:
             raise ResultsError(f"{folder}: cannot write there ({exc.strerror})") from None
-        try:
-            fcntl.flock(self._file, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except BlockingIOError:
-            self._file.seek(0)
-            holder = self._file.read().strip() or "another process"
-            self._file.close()
-            raise ResultsError(f"{folder} is being written by {holder}; wait for it to end "
-                               "or choose another folder") from None
-        self._file.seek(0)
-        self._file.truncate()
-        self._file.write(f"cpgexp pid {os.getpid()}")
-        self._file.flush()
 
     def release(self) -> None:
-        if not self._file.closed:
-            fcntl.flock(self._file, fcntl.LOCK_UN)
-            self._file.close()
+        if self._lock.is_locked:
+            self._lock.release(force=True)
 
     def __enter__(self) -> "FolderLock":
         return self
@@ -152,16 +162,59 @@ def drop_partial_last_line(path: Path) -> None:
         path.write_bytes(data[: data.rfind(b"\n") + 1])
 
 
-def complete_trial_keys(path: Path, columns: list[str]) -> set[str]:
-    """The trial keys of a table's complete rows, read without changing the file.
+def column_types(schema: Mapping[str, type] | type | None = None) -> dict[str, type]:
+    """Column -> type from a mapping or a row dataclass (its field annotations); None: the
+    types of today's columns. `X | None` fields count as X (a missing value is an empty cell)."""
+    if schema is None:
+        return dict(COLUMN_TYPES)
+    if dataclasses.is_dataclass(schema):
+        hints = typing.get_type_hints(schema)
+        schema = {f.name: hints[f.name] for f in dataclasses.fields(schema)}
+    types = {}
+    for column, kind in schema.items():
+        args = [a for a in typing.get_args(kind) if a is not type(None)]
+        types[column] = args[0] if len(args) == 1 else kind
+    return types
+
+
+def cell_problem(text: str, kind: type) -> str | None:
+    """Why a cell's text is not a value of `kind`, or None; an empty cell is a missing value."""
+    if text == "" or kind not in (int, float, bool):
+        return None
+    if kind is bool:
+        return None if text in ("True", "False") else "not True/False"
+    try:
+        kind(text)
+    except ValueError:
+        return f"not {'an integer' if kind is int else 'a number'}"
+    return None
+
+
+def row_problem(record: Mapping[str, str], types: Mapping[str, type]) -> str | None:
+    """What is wrong with one row of a trials table read as text, or None."""
+    if not TRIAL_KEY.fullmatch(record.get("trial_key", "")):
+        return f"trial_key {record.get('trial_key')!r} is not a trial key (12 hex digits)"
+    if record.get("status") not in STATUSES:
+        return f"status {record.get('status')!r} is not one of {', '.join(STATUSES)}"
+    for column, kind in types.items():
+        problem = cell_problem(record[column], kind) if column in record else None
+        if problem:
+            return f"{column}={record[column]!r} is {problem}"
+    return None
+
+
+def complete_trial_keys(path: Path, columns: list[str],
+                        schema: Mapping[str, type] | type | None = None) -> dict[str, int]:
+    """The trial keys of a table's complete rows (key -> line), read without changing the file.
 
     A last line without its newline is a row a killed process left half-written: it is
     skipped (TrialTable cuts it off before appending, and the trial runs again). Any other
-    line that is not a row of this table is refused with its line number, so a resume never
-    builds on a corrupted table.
+    line that is not a row of this table (field count, a value of the wrong type, a key seen
+    before) is refused with its line number, so a resume never builds on a corrupted table.
     """
     if not path.exists() or path.stat().st_size == 0:
-        return set()
+        return {}
+    types = column_types(schema)
     data = path.read_bytes()
     complete = data[: data.rfind(b"\n") + 1]
     try:
@@ -171,48 +224,135 @@ def complete_trial_keys(path: Path, columns: list[str]) -> set[str]:
         raise ResultsError(f"{path} line {line}: not UTF-8 text; the table is corrupted "
                            "(fix or remove that line)") from None
     reader = csv.reader(io.StringIO(text, newline=""))
-    header = next(reader, None)
-    if header is not None and header != columns:
-        raise ResultsError(f"{path} line 1: the header is not this study's columns "
-                           f"({', '.join(columns[:4])}, ...); the table is corrupted")
-    keys = set()
-    for row in reader:
-        line = reader.line_num
-        if len(row) != len(columns):
-            raise ResultsError(f"{path} line {line}: {len(row)} fields, expected {len(columns)}; "
-                               "the table is corrupted (fix or remove that line)")
-        record = dict(zip(columns, row))
-        if not TRIAL_KEY.fullmatch(record["trial_key"]) or record["status"] not in STATUSES:
-            raise ResultsError(f"{path} line {line}: trial_key {record['trial_key']!r} / status "
-                               f"{record['status']!r} is not a trial row; the table is corrupted "
-                               "(fix or remove that line)")
-        keys.add(record["trial_key"])
+    try:
+        header = next(reader, None)
+        if header is not None and header != columns:
+            raise ResultsError(f"{path} line 1: the header is not this study's columns "
+                               f"({', '.join(columns[:4])}, ...); the table is corrupted")
+        keys: dict[str, int] = {}
+        for row in reader:
+            line = reader.line_num
+            if len(row) != len(columns):
+                raise ResultsError(f"{path} line {line}: {len(row)} fields, expected "
+                                   f"{len(columns)}; the table is corrupted (fix or remove that line)")
+            record = dict(zip(columns, row))
+            problem = row_problem(record, types)
+            if problem is None and record["trial_key"] in keys:
+                problem = (f"trial_key {record['trial_key']} is already the row of line "
+                           f"{keys[record['trial_key']]} (a duplicated row)")
+            if problem:
+                raise ResultsError(f"{path} line {line}: {problem}; the table is corrupted "
+                                   "(fix or remove that line)")
+            keys[record["trial_key"]] = line
+    except csv.Error as exc:
+        raise ResultsError(f"{path} line {reader.line_num}: {exc}; the table is corrupted") from None
     return keys
 
 
+def read_trials(path: Path) -> tuple["pd.DataFrame", str | None]:
+    """A trials table for summaries and reports, and a note if a half-written last row (a
+    fault mid-write) was left out. Identifier columns are text, the others their COLUMN_TYPES;
+    an empty, unreadable or corrupt table is one ResultsError naming it."""
+    import pandas as pd
+
+    try:
+        data = path.read_bytes()
+    except OSError as exc:
+        raise ResultsError(f"{path}: cannot read it ({exc.strerror})") from None
+    if not data.strip():
+        raise ResultsError(f"{path}: the table is empty (not even a header)")
+    note = None
+    if not data.endswith(b"\n"):
+        cut = data.rfind(b"\n") + 1
+        line = data[:cut].count(b"\n") + 1
+        note = f"{path} line {line}: a half-written last row (a fault mid-write), left out"
+        data = data[:cut]
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = data[: exc.start].count(b"\n") + 1
+        raise ResultsError(f"{path} line {line}: not UTF-8 text; the table is corrupted") from None
+    header = next(csv.reader(io.StringIO(text)), [])
+    dtypes = {c: "string" for c in header if c in TEXT_COLUMNS or c not in COLUMN_TYPES}
+    try:
+        table = pd.read_csv(io.StringIO(text), dtype=dtypes, keep_default_na=False,
+                            na_values={c: [""] for c in header if c not in dtypes})
+    except (pd.errors.ParserError, pd.errors.EmptyDataError, ValueError) as exc:
+        raise ResultsError(f"{path}: not a readable table ({' '.join(str(exc).split())})") from None
+    for column in header:
+        if COLUMN_TYPES.get(column) is bool:
+            table[column] = table[column].map({"True": True, "False": False, True: True,
+                                               False: False})
+    return table, note
+
+
 class TrialTable:
-    """trials.csv with a fixed header; each row is flushed to disk as soon as it is added."""
+    """trials.csv with a fixed header; each row reaches the file in one write as it is added."""
 
     def __init__(self, path: Path, columns: list[str]) -> None:
         self.path = path
         self.columns = columns
         drop_partial_last_line(path)
         new = not path.exists() or path.stat().st_size == 0
-        self._file = path.open("a", newline="")
-        self._writer = csv.DictWriter(self._file, fieldnames=columns, extrasaction="ignore")
+        self._fd = os.open(path, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
         if new:
-            self._writer.writeheader()
-            self._file.flush()
+            self._write(columns)
 
     def add(self, row: dict) -> None:
-        self._writer.writerow({k: _cell(row.get(k, "")) for k in self.columns})
-        self._file.flush()
+        self._write([_cell(row.get(k, "")) for k in self.columns])
+
+    def _write(self, cells: list) -> None:
+        """One line in one unbuffered write; if it fails or falls short (a full disk, a file
+        size limit) the file is cut back to its last complete line and ResultsError says so."""
+        line = io.StringIO(newline="")
+        csv.writer(line).writerow(cells)
+        data = line.getvalue().encode("utf-8")
+        size = os.fstat(self._fd).st_size
+        try:
+            if os.write(self._fd, data) != len(data):
+                raise OSError(28, os.strerror(28))  # ENOSPC: only part of the line fitted
+        except OSError as exc:
+            try:
+                os.ftruncate(self._fd, size)
+            except OSError:  # the tail stays half-written: the next open cuts it off
+                pass
+            raise ResultsError(f"{self.path}: cannot write a row ({exc.strerror or exc}); "
+                               "every earlier row is kept") from None
 
     def close(self) -> None:
-        self._file.close()
+        if self._fd >= 0:
+            os.close(self._fd)
+            self._fd = -1
 
     def __enter__(self) -> "TrialTable":
         return self
 
     def __exit__(self, *exc: object) -> None:
         self.close()
+
+
+def _plain(value: object) -> object:
+    """numpy scalars as Python values, for JSON."""
+    return value.item() if hasattr(value, "item") else str(value)
+
+
+def write_row_file(folder: Path, key: str, row: dict) -> None:
+    """One finished trial's row as folder/<key>.json, whole or not at all (written aside,
+    then renamed): a cluster task's hand-over to the driver that merges it into trials.csv."""
+    folder.mkdir(parents=True, exist_ok=True)
+    aside = folder / f".{key}.{os.getpid()}.tmp"
+    aside.write_text(json.dumps(row, default=_plain))
+    os.replace(aside, folder / f"{key}.json")
+
+
+def arrived_rows(folder: Path) -> list[tuple[str, dict]]:
+    """(trial key, row) of every complete row file in folder, oldest first."""
+    if not folder.is_dir():
+        return []
+    found = []
+    for path in folder.glob("*.json"):
+        try:
+            found.append((path.stat().st_mtime_ns, path.stem, json.loads(path.read_text())))
+        except (OSError, ValueError):  # removed meanwhile, or not ours
+            continue
+    return [(key, row) for _, key, row in sorted(found, key=lambda f: f[:2])]

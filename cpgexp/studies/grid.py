@@ -9,7 +9,9 @@ expands a preset of conf/study/.
 from __future__ import annotations
 
 import itertools
+import math
 from dataclasses import dataclass, field
+from typing import Callable
 
 from omegaconf import OmegaConf
 
@@ -17,6 +19,8 @@ from cpgexp.config import ConfigError, compose, config_key
 from cpgexp.resources import conf_dir
 
 QUICK = ["sim.duration_s=5", "sim.hold_updates=60"]  # --quick: short trials for smoke runs
+# each grid point is composed and validated before anything runs (about 0.15 s a point)
+MAX_GRID_POINTS = 2000
 
 
 @dataclass
@@ -63,13 +67,24 @@ def parse_grid(overrides: list[str]) -> tuple[list[str], list[str], list[list[st
     return fixed, keys, values
 
 
-def build_specs(overrides: list[str], trials: int, study: str, commit: str = "") -> tuple[list[TrialSpec], list[str]]:
-    """Every (grid point, seed) of a study as a validated TrialSpec, plus the swept keys."""
+def build_specs(overrides: list[str], trials: int, study: str, commit: str = "",
+                on_point: Callable[[int, int], None] | None = None
+                ) -> tuple[list[TrialSpec], list[str]]:
+    """Every (grid point, seed) of a study as a validated TrialSpec, plus the swept keys.
+    The grid is counted before it is composed; `on_point(i, n)` follows the composing."""
     if trials < 1:
         raise ConfigError(f"--trials {trials}: must be at least 1")
     fixed, keys, values = parse_grid(overrides)
+    points = math.prod(len(v) for v in values)
+    if points > MAX_GRID_POINTS:
+        sizes = " x ".join(f"{k} ({len(v)})" for k, v in zip(keys, values))
+        raise ConfigError(f"the grid {sizes} has {points} points, more than {MAX_GRID_POINTS} "
+                          "(each is composed and validated first); use a coarser step or split "
+                          "the study into several sweeps")
     specs: list[TrialSpec] = []
-    for point in itertools.product(*values):  # no sweeps: one empty point
+    for index, point in enumerate(itertools.product(*values)):  # no sweeps: one empty point
+        if on_point is not None:
+            on_point(index, points)
         swept = dict(zip(keys, point))
         base = compose(fixed + [f"{k}={v}" for k, v in swept.items()]).to_dict()
         for i in range(trials):  # seeds base.seed, base.seed+1, ...: only the seed differs

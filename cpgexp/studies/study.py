@@ -7,23 +7,28 @@ folder is locked while a process writes it, so a misuse leaves existing results 
 from __future__ import annotations
 
 import hashlib
+import json
 import os
-from dataclasses import dataclass
+import time
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, Iterator
 
 import pandas as pd
 from omegaconf import OmegaConf
 
+from cpgexp import __version__
 from cpgexp.config import ConfigError, ExperimentConfig, from_dict
-from cpgexp.executors import EXECUTORS, run_local, run_submitit
+from cpgexp.executors import ROWS_DIR, Executor, SlurmExecutor, run_trials
 from cpgexp.resources import resolve_path
-from cpgexp.results import (FolderLock, ResultsError, TrialTable, check_new_folder, columns_for,
-                            complete_trial_keys, git_commit, new_run_dir, read_folder_file)
+from cpgexp.results import (FolderLock, ResultsError, TrialTable, arrived_rows, check_new_folder,
+                            columns_for, complete_trial_keys, git_commit, new_run_dir,
+                            read_folder_file, read_trials)
 from cpgexp.studies.grid import QUICK, TrialSpec, build_specs, expand_preset, trial_key
 from cpgexp.studies.summary import summary_table
 
 STUDY_FILE = "study.yaml"
+LOG_FILE = "study.log"
 TRIAL_ROBOT = "quadruped"  # run, sweep, compare-pm-pr and bench simulate the quadruped trial
 
 
@@ -58,6 +63,36 @@ def run_spec(spec: dict) -> dict:
     return row
 
 
+def failed_row(spec: dict, why: str) -> dict:
+    """The error row of a trial whose process died (a killed worker, a failed cluster task)."""
+    from cpgexp.quadruped.trial import feedback_param
+
+    cfg = from_dict(spec["config"])
+    return {"study": spec["study"], "trial_key": cfg.key(), "seed": cfg.seed,
+            "robot": cfg.robot.name, "cpg": cfg.cpg.name, "feedback": cfg.feedback.name,
+            "feedback_param": feedback_param(cfg), "scenario": cfg.scenario.name,
+            "status": "error", "error": why, "version": __version__, "commit": spec["commit"],
+            **spec["swept"]}
+
+
+def plan_hash(command: str, swept: list[str], specs: list[TrialSpec]) -> str:
+    """The identity of a study's plan: its command, swept keys and every trial key."""
+    text = json.dumps([command, swept, [trial_key(spec) for spec in specs]])
+    return hashlib.sha1(text.encode()).hexdigest()[:16]
+
+
+def config_difference(saved: dict, planned: dict, prefix: str = "") -> list[str]:
+    """`key: saved -> planned` for every leaf where two configs differ."""
+    found = []
+    for key in sorted(set(saved) | set(planned)):
+        a, b = saved.get(key, "(absent)"), planned.get(key, "(absent)")
+        if isinstance(a, dict) and isinstance(b, dict):
+            found += config_difference(a, b, f"{prefix}{key}.")
+        elif a != b:
+            found.append(f"{prefix}{key}: {a!r} -> {b!r}")
+    return found
+
+
 def run_single(cfg: ExperimentConfig, out: Path | None, trace: bool = False,
                gui: bool = False, on_update: Callable | None = None) -> tuple[dict, Path]:
     """One trial in its own folder: config.yaml, trials.csv (+ trace.npz); `on_update` sees
@@ -89,44 +124,87 @@ class Study:
     swept: list[str]
     specs: list[TrialSpec]
     lock: FolderLock
+    failures: list[str] = field(default_factory=list)  # trials that lost their process
 
     @property
     def columns(self) -> list[str]:
         return columns_for(self.swept, any(perturbed(spec.config) for spec in self.specs))
 
     def pending(self) -> list[TrialSpec]:
-        """The specs whose trial key has no complete row yet."""
+        """The specs whose trial key has no complete row yet (rows a cluster task finished
+        while no driver ran are merged first)."""
+        self.merge_arrived()
         finished = complete_trial_keys(self.folder / "trials.csv", self.columns)
         return [spec for spec in self.specs if trial_key(spec) not in finished]
 
-    def run(self, todo: list[TrialSpec], jobs: int, executor: str) -> Iterator[dict]:
-        """Run `todo`, appending and flushing each row as it finishes; yields the rows."""
+    def merge_arrived(self) -> None:
+        rows = self.folder / ROWS_DIR
+        if arrived_rows(rows):
+            with TrialTable(self.folder / "trials.csv", self.columns) as table:
+                finished = set(complete_trial_keys(self.folder / "trials.csv", self.columns))
+                self._merge(table, finished, (row for _, row in arrived_rows(rows)))
+
+    def run(self, todo: list[TrialSpec], jobs: int,
+            executor: Executor | str = "local") -> Iterator[dict]:
+        """Run `todo`, appending each row as it finishes; yields the rows."""
         if not todo:
             return
         specs = [spec.as_dict() for spec in todo]
-        rows = (run_local(run_spec, specs, jobs) if executor == "local"
-                else run_submitit(run_spec, specs, jobs, self.folder / "submitit"))
+        rows = run_trials(run_spec, specs, [trial_key(spec) for spec in todo], jobs, executor,
+                          self.folder, self._failed)
         with TrialTable(self.folder / "trials.csv", self.columns) as table:
-            for row in rows:
+            finished = set(complete_trial_keys(self.folder / "trials.csv", self.columns))
+            yield from self._merge(table, finished, rows)
+
+    def _merge(self, table: TrialTable, finished: set[str], rows) -> Iterator[dict]:
+        """Each trial key once: a row whose key is already in the table (a cluster task that
+        ran twice, across a resume) is dropped; a cluster row file goes once it is merged."""
+        planned = {trial_key(spec) for spec in self.specs}
+        for row in rows:
+            key = row.get("trial_key", "")
+            if key in planned and key not in finished:
                 table.add(row)
+                finished.add(key)
                 yield row
+            (self.folder / ROWS_DIR / f"{key}.json").unlink(missing_ok=True)
+
+    def _failed(self, spec: dict, why: str) -> dict:
+        row = failed_row(spec, why)
+        self.failures.append(f"{row['trial_key']}: {why}")
+        self.log(f"error row {row['trial_key']}: {why}")
+        return row
+
+    def log(self, text: str) -> None:
+        """One timestamped line in the folder's study.log (a full disk drops the line only)."""
+        try:
+            with (self.folder / LOG_FILE).open("a", encoding="utf-8") as log:
+                log.write(f"{time.strftime('%Y-%m-%d %H:%M:%S')} {text}\n")
+        except OSError:
+            pass
 
     def close(self) -> None:
         self.lock.release()
 
 
-def check_workers(jobs: int | None, executor: str) -> int:
-    if executor not in EXECUTORS:
-        raise ConfigError(f"--executor {executor!r} is unknown; valid: {', '.join(EXECUTORS)}")
+def check_workers(jobs: int | None, executor: Executor) -> int:
+    """The number of local workers; on Slurm, array_parallelism says how many tasks run."""
+    if isinstance(executor, SlurmExecutor):
+        if jobs is not None:
+            raise ConfigError(f"--jobs {jobs}: executor=slurm runs "
+                              f"executor.array_parallelism={executor.array_parallelism} tasks at "
+                              "once; set that instead")
+        return executor.array_parallelism
     jobs = jobs if jobs is not None else (os.cpu_count() or 1)
     if jobs < 1:
         raise ConfigError(f"--jobs {jobs}: must be at least 1")
     return jobs
 
 
-def plan_specs(command: str, overrides: list[str], trials: int) -> tuple[list[TrialSpec], list[str]]:
+def plan_specs(command: str, overrides: list[str], trials: int,
+               on_point: Callable[[int, int], None] | None = None
+               ) -> tuple[list[TrialSpec], list[str]]:
     """Every trial of a study, validated (configs, robot, files); nothing is written."""
-    specs, swept = build_specs(overrides, trials, command, git_commit())
+    specs, swept = build_specs(overrides, trials, command, git_commit(), on_point)
     for spec in specs:
         check_trial_robot(spec.config, command)
     for config in {spec.config["robot"].get("urdf"): spec.config for spec in specs}.values():
@@ -135,20 +213,21 @@ def plan_specs(command: str, overrides: list[str], trials: int) -> tuple[list[Tr
 
 
 def open_study(command: str, overrides: list[str], trials: int | None, out: Path | None,
-               quick: bool = False) -> Study:
+               quick: bool = False, on_point: Callable[[int, int], None] | None = None) -> Study:
     """A new study: validated in full, then its folder created, locked and described."""
     overrides, preset_trials = expand_preset(overrides)
     trials = trials if trials is not None else (preset_trials or 15)
     if quick:
         overrides = QUICK + overrides
-    specs, swept = plan_specs(command, overrides, trials)
+    specs, swept = plan_specs(command, overrides, trials, on_point)
     tag = hashlib.sha1(repr((overrides, trials)).encode()).hexdigest()[:8]
     folder = new_run_dir(command, out, tag)
     lock = FolderLock(folder)
     try:
         check_new_folder(folder)  # another process may have written it meanwhile
         (folder / STUDY_FILE).write_text(OmegaConf.to_yaml(OmegaConf.create(
-            {"command": command, "overrides": overrides, "trials": trials, "swept": swept})))
+            {"command": command, "overrides": overrides, "trials": trials, "swept": swept,
+             "plan": plan_hash(command, swept, specs), "n_trials": len(specs)})))
         (folder / "config.yaml").write_text(OmegaConf.to_yaml(OmegaConf.create(specs[0].config)))
     except BaseException:
         lock.release()
@@ -160,26 +239,61 @@ def read_study_file(folder: Path) -> dict:
     """study.yaml of a folder, checked; ResultsError if the folder is not a study."""
     def parse(meta: dict) -> dict:
         return {"command": meta["command"], "overrides": list(meta["overrides"]),
-                "trials": int(meta["trials"]), "swept": list(meta.get("swept", []))}
+                "trials": int(meta["trials"]), "swept": list(meta.get("swept", [])),
+                "plan": meta.get("plan"), "n_trials": meta.get("n_trials")}
 
     return read_folder_file(folder, STUDY_FILE, "study", parse)
 
 
-def resume_study(folder: Path) -> Study:
-    """An interrupted study, locked; its table is checked before anything runs."""
+def check_identity(folder: Path, meta: dict, specs: list[TrialSpec], swept: list[str]) -> None:
+    """The folder's rows belong to the plan recomputed now, or ResultsError names the
+    difference: config.yaml against the first trial's config, study.yaml's plan hash, the
+    trial count, and every row's key (checked with its types and for duplicates)."""
+    saved_config = folder / "config.yaml"
+    if saved_config.is_file():
+        try:
+            saved = OmegaConf.to_container(OmegaConf.load(saved_config))
+        except Exception as exc:  # not YAML
+            raise ResultsError(f"--resume {saved_config}: not a config file "
+                               f"({' '.join(str(exc).split())})") from None
+        changed = config_difference(saved, OmegaConf.to_container(OmegaConf.create(specs[0].config)))
+        if changed:
+            raise ResultsError(f"--resume {folder}: the plan differs from the one its rows were "
+                               f"run with: {'; '.join(changed[:3])}{' ...' if len(changed) > 3 else ''}"
+                               " (config.yaml edited, or conf/ defaults changed since the study "
+                               "started); start a new study instead")
+    if meta["n_trials"] is not None and int(meta["n_trials"]) != len(specs):
+        raise ResultsError(f"--resume {folder}: the plan has {len(specs)} trials now, "
+                           f"{meta['n_trials']} when the study started (study.yaml edited?); "
+                           "start a new study instead")
+    if meta["plan"] is not None and meta["plan"] != plan_hash(meta["command"], swept, specs):
+        raise ResultsError(f"--resume {folder}: the plan's hash {plan_hash(meta['command'], swept, specs)} "
+                           f"is not the recorded {meta['plan']} (study.yaml or conf/ changed since "
+                           "the study started); start a new study instead")
+    columns = columns_for(swept, any(perturbed(spec.config) for spec in specs))
+    planned = {trial_key(spec) for spec in specs}
+    for key, line in complete_trial_keys(folder / "trials.csv", columns).items():
+        if key not in planned:
+            raise ResultsError(f"{folder / 'trials.csv'} line {line}: trial_key {key} is not in "
+                               "this study's plan (a row of another study?); the table is "
+                               "corrupted (fix or remove that line)")
+
+
+def resume_study(folder: Path, command: str | None = None,
+                 on_point: Callable[[int, int], None] | None = None) -> Study:
+    """An interrupted study, checked to be the study its rows came from, then locked.
+    Every check reads only, so a refused resume leaves the folder byte-identical."""
     try:
         meta = read_study_file(folder)
     except ResultsError as exc:
         raise ResultsError(f"--resume {exc}") from None
-    specs, swept = plan_specs(meta["command"], meta["overrides"], meta["trials"])
+    if command is not None and meta["command"] != command:
+        raise ResultsError(f"--resume {folder} is a {meta['command']} study, not {command}; "
+                           f"continue it with `cpgexp {meta['command']} --resume {folder}`")
+    specs, swept = plan_specs(meta["command"], meta["overrides"], meta["trials"], on_point)
+    check_identity(folder, meta, specs, swept)
     lock = FolderLock(folder)
-    study = Study(meta["command"], folder, meta["overrides"], meta["trials"], swept, specs, lock)
-    try:
-        complete_trial_keys(folder / "trials.csv", study.columns)
-    except BaseException:
-        lock.release()
-        raise
-    return study
+    return Study(meta["command"], folder, meta["overrides"], meta["trials"], swept, specs, lock)
 
 
 def summarise(folder: Path, swept: list[str] | None = None) -> tuple[pd.DataFrame, list[Path]]:
@@ -188,7 +302,7 @@ def summarise(folder: Path, swept: list[str] | None = None) -> tuple[pd.DataFram
 
     if swept is None:
         swept = read_study_file(folder)["swept"] if (folder / STUDY_FILE).is_file() else []
-    trials = pd.read_csv(folder / "trials.csv")
+    trials, _ = read_trials(folder / "trials.csv")
     if trials.empty:
         return trials, []
     summary = summary_table(trials, swept)
@@ -201,13 +315,16 @@ def summarise(folder: Path, swept: list[str] | None = None) -> tuple[pd.DataFram
     return summary, figures
 
 
-def report(folder: Path) -> tuple[pd.DataFrame, list[Path], list[str]]:
-    """Redraw a finished (or interrupted) study's summary and figures; locked while drawn."""
+def report(folder: Path) -> tuple[pd.DataFrame, list[Path], list[str], str | None]:
+    """Redraw a finished (or interrupted) study's summary and figures; locked while drawn.
+    The table is checked first (ResultsError if unreadable); the note names a half-written
+    last row that was left out."""
     if not (folder / "trials.csv").is_file():
         raise ResultsError(f"{folder}: no trials.csv or learning_curve.csv there "
                            "(not a cpgexp results folder)")
     swept = read_study_file(folder)["swept"] if (folder / STUDY_FILE).is_file() else []
+    _, note = read_trials(folder / "trials.csv")
     with FolderLock(folder):
         summary, figures = summarise(folder, swept)
-    return summary, figures, swept
+    return summary, figures, swept, note
 

@@ -36,6 +36,7 @@ def training_config(overrides: list[str], quick: bool = False) -> ExperimentConf
     groups, so no single schema can make it)."""
     cfg = compose(list(overrides))
     if quick:
+        learner_of(cfg)  # a learner on the wrong robot, before its quick_overrides name keys
         cfg = compose(list(getattr(cfg.learner, "quick_overrides", [])) + list(overrides))
     limit, wanted = getattr(cfg.robot, "episode_s", None), getattr(cfg.learner, "episode_s", None)
     if limit is not None and wanted is not None and wanted > limit:
