@@ -95,13 +95,14 @@ def valid_keys(schema: type) -> list[str]:
     return [f.name for f in dataclasses.fields(schema)]
 
 
-def unknown_key(where: str, key: str, schema: type) -> ConfigError:
-    """A misspelt or unknown key: its valid neighbours and the closest one."""
+def unknown_key(where: str, key: str, schema: type, typed: str = "") -> ConfigError:
+    """A misspelt or unknown key: its valid neighbours and the closest one. `typed`: the
+    override as the user gave it, when there is one."""
     keys = valid_keys(schema)
     close = difflib.get_close_matches(key, keys, n=1)
     hint = f"did you mean {where}.{close[0]}? " if close else ""
-    return ConfigError(f"{where}.{key}: not a key of {where} ({schema.__name__}); {hint}"
-                       f"valid: {', '.join(keys)}")
+    return ConfigError(f"{typed or f'{where}.{key}'}: {key!r} is not a key of {where} "
+                       f"({schema.__name__}); {hint}valid: {', '.join(keys)}")
 
 
 def _schema_named(name: str) -> type | None:
@@ -112,13 +113,15 @@ def _schema_named(name: str) -> type | None:
     return MetricsConfig if name == MetricsConfig.__name__ else None
 
 
-def _composition_error(exc: BaseException) -> ConfigError:
+def _composition_error(exc: BaseException, overrides: list[str]) -> ConfigError:
     """Hydra's message in one line, with hints that work in cpgexp (not --multirun, not +key)."""
     text = _one_line(exc)
     missing = re.search(r"Key '([^']+)' not in '(\w+)'.*?full_key: ([\w.]+)", text)
     if missing and _schema_named(missing.group(2)) is not None:
-        where = missing.group(3).rsplit(".", 1)[0]
-        return unknown_key(where, missing.group(1), _schema_named(missing.group(2)))
+        full_key = missing.group(3)
+        typed = [o for o in overrides if o.lstrip("+~").split("=", 1)[0] == full_key]
+        return unknown_key(full_key.rsplit(".", 1)[0], missing.group(1),
+                           _schema_named(missing.group(2)), typed[-1] if typed else "")
     sweep = re.search(r"Ambiguous value for argument '([^']+)'", text)
     if sweep:
         return ConfigError(f"{sweep.group(1)!r} is a sweep (a comma list); this command takes one "
@@ -231,7 +234,7 @@ def compose(overrides: list[str] | tuple[str, ...] = ()) -> ExperimentConfig:
         with initialize_config_dir(config_dir=str(conf_dir()), version_base="1.3"):
             raw = hydra_compose(config_name="config", overrides=list(overrides))
     except (HydraException, OmegaError) as exc:
-        raise _composition_error(exc) from None
+        raise _composition_error(exc, list(overrides)) from None
     try:
         data = OmegaConf.to_container(raw, resolve=True)
     except OmegaError as exc:  # an interpolation (${...}) that does not resolve
@@ -255,13 +258,22 @@ def compose_executor(name: str | None, overrides: list[str]) -> Any:
     prefix = f"{EXECUTOR_GROUP}."
     dotted = [o[len(prefix):] for o in overrides if o.startswith(prefix)]
     schema = EXECUTORS[choice]
+    for text in dotted:
+        key = text.split("=", 1)[0]
+        if key not in valid_keys(schema) or key == "name":
+            other = [n for n, s in EXECUTORS.items() if key in valid_keys(s) and n != choice]
+            hint = (f"; it is a key of executor={other[0]}" if other else "") if key != "name" else \
+                "; choose the executor with executor=NAME"
+            keys = [k for k in valid_keys(schema) if k != "name"]
+            close = difflib.get_close_matches(key, keys, n=1)
+            hint += f"; did you mean executor.{close[0]}?" if close else ""
+            raise ConfigError(f"executor.{text}: {key!r} is not a key of executor={choice}{hint}; "
+                              f"valid: {', '.join(keys)}")
     try:
         merged = OmegaConf.merge(OmegaConf.structured(schema),
                                  OmegaConf.load(conf_dir() / EXECUTOR_GROUP / f"{choice}.yaml"),
                                  OmegaConf.from_dotlist(dotted))
         return OmegaConf.to_object(merged)
-    except ConfigKeyError as exc:
-        raise unknown_key(EXECUTOR_GROUP, str(getattr(exc, "key", "")), schema) from None
     except OmegaConfBaseException as exc:
         raise ConfigError(f"executor.{getattr(exc, 'full_key', '')}: {_first_line(exc)}") from None
     except ValueError as exc:  # range checks in __post_init__

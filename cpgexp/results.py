@@ -117,7 +117,8 @@ class FolderLock:
     """An exclusive lock on a results folder for as long as this process writes it, so a
     second process (a resume, a report) is refused instead of interleaving rows. The OS
     drops it when the process ends, so a killed study leaves no stale lock. filelock keeps
-    it portable (flock on POSIX, msvcrt on Windows); acquiring never changes the file."""
+    it portable (flock on POSIX, msvcrt on Windows). Only a process that gets the lock
+    writes its pid into the file; a refused one leaves it as it was."""
 
     def __init__(self, folder: Path) -> None:
         self.path = folder / LOCK_FILE
@@ -125,10 +126,20 @@ class FolderLock:
         try:
             self._lock.acquire()
         except filelock.Timeout:
-            raise ResultsError(f"{folder} is being written by another cpgexp process; wait for "
-                               "it to end or choose another folder") from None
+            raise ResultsError(f"{folder} is being written by {self._holder()}; wait for it to "
+                               "end or choose another folder") from None
         except OSError as exc:
             raise ResultsError(f"{folder}: cannot write there ({exc.strerror})") from None
+        try:  # who holds it, for the refusal a second process prints
+            self.path.write_text(f"cpgexp pid {os.getpid()}")
+        except OSError:  # Windows: the locked byte cannot be written through another handle
+            pass
+
+    def _holder(self) -> str:
+        try:
+            return self.path.read_text().strip() or "another cpgexp process"
+        except OSError:
+            return "another cpgexp process"
 
     def release(self) -> None:
         if self._lock.is_locked:
@@ -309,8 +320,10 @@ class TrialTable:
         data = line.getvalue().encode("utf-8")
         size = os.fstat(self._fd).st_size
         try:
-            if os.write(self._fd, data) != len(data):
-                raise OSError(28, os.strerror(28))  # ENOSPC: only part of the line fitted
+            written = os.write(self._fd, data)
+            if written != len(data):
+                raise OSError(f"only {written} of {len(data)} bytes fitted: the disk is full "
+                              "or the file size limit reached")
         except OSError as exc:
             try:
                 os.ftruncate(self._fd, size)

@@ -8,9 +8,9 @@ from typer.testing import CliRunner
 
 from cpgexp.cli import app
 from cpgexp.config import ConfigError
-from cpgexp.executors import run_submitit
-from cpgexp.studies.grid import build_specs, parse_grid
-from cpgexp.studies.study import run_spec
+from cpgexp.executors import SlurmExecutor, run_slurm
+from cpgexp.studies.grid import build_specs, parse_grid, trial_key
+from cpgexp.studies.study import failed_row, run_spec
 from cpgexp.studies.summary import pm_vs_pr_tests, summary_table
 
 runner = CliRunner()
@@ -96,13 +96,16 @@ def test_bad_study_input_exits_2(tmp_path, args, words):
     assert not (tmp_path / "bad").exists()
 
 
-def test_submitit_local_executor_runs_a_four_trial_study(tmp_path):
+def test_slurm_array_on_the_local_cluster_runs_a_four_trial_study(tmp_path):
     specs, _ = build_specs(["feedback=pm,pr", *SHORT], trials=2, study="submitit")
-    got = list(run_submitit(run_spec, [s.as_dict() for s in specs], jobs=2,
-                            folder=tmp_path / "submitit", cluster="local"))
+    settings = SlurmExecutor(cluster="local", trials_per_task=2, array_parallelism=2, poll_s=0.2)
+    got = list(run_slurm(run_spec, [s.as_dict() for s in specs], [trial_key(s) for s in specs],
+                         failed_row, settings, tmp_path, tmp_path / "rows"))
     assert len(got) == 4
     assert sorted(r["feedback"] for r in got) == ["pm", "pm", "pr", "pr"]
     assert all(r["status"] in ("ok", "fell") for r in got)
+    assert sorted(p.stem for p in (tmp_path / "rows").glob("*.json")) == sorted(
+        trial_key(s) for s in specs)  # each task left its rows in the folder
 
 
 def test_summary_and_tests_on_a_synthetic_table():
