@@ -271,8 +271,9 @@ def run_study(command: str, overrides: list[str], trials: int | None, jobs: int 
                  f"Slurm array ({settings.cluster}), {jobs} task(s) at once")
         console.print(f"{study.command}: {len(study.specs)} trials "
                       f"({len(study.specs) - len(todo)} already done), {where} -> {study.folder}")
-        study.log(f"{'resume' if resume else 'start'}: {' '.join(sys.argv[1:])}; "
-                  f"{len(todo)} of {len(study.specs)} trials to run on {settings.name}")
+        study.log(f"{'resume' if resume else 'start'}: cpgexp {study.command} "
+                  f"{' '.join(study.overrides)} x {study.trials} seeds; {len(todo)} of "
+                  f"{len(study.specs)} trials to run on {settings} with {jobs} at once")
         _run_with_progress(study, todo, jobs, settings, hint)
         with refusals():
             summary, figures = summarise(study.folder, study.swept)

@@ -130,11 +130,13 @@ class _Pool:
         theirs.close()
         return process, ours
 
-    def restart(self, slot: int) -> None:
+    def restart(self, slot: int) -> int | None:
+        """A fresh process in a dead one's slot; the dead one's exit code."""
         process, conn = self.slots[slot]
         conn.close()
-        process.join(timeout=1)
+        process.join(timeout=5)
         self.slots[slot] = self._start()
+        return process.exitcode
 
     def close(self) -> None:
         for process, conn in self.slots:
@@ -157,6 +159,14 @@ def run_trials(worker: Worker, specs: Sequence[dict], keys: Sequence[str], jobs:
     if isinstance(settings, LocalExecutor):
         return run_local(worker, specs, jobs, failed, settings)
     return run_slurm(worker, specs, keys, failed, settings, folder, folder / ROWS_DIR)
+
+
+def _answer(conn: multiprocessing.connection.Connection) -> tuple | None:
+    """A worker's (index, row, error), or None if it has none (yet, or ever: it died)."""
+    try:
+        return conn.recv() if conn.poll() else None
+    except (EOFError, OSError):
+        return None
 
 
 def run_local(worker: Worker, specs: Sequence[dict], jobs: int, failed: Failed = error_row,
@@ -184,15 +194,14 @@ def run_local(worker: Worker, specs: Sequence[dict], jobs: int, failed: Failed =
                 slot = waits[ready]
                 if slot not in pool.busy:  # its pipe and its sentinel both fired
                     continue
-                conn = pool.slots[slot][1]
-                if conn.poll():
-                    index, row, error = conn.recv()
+                answer = _answer(pool.slots[slot][1])
+                if answer is not None:
+                    index, row, error = answer
                     del pool.busy[slot]
                     yield row if error is None else failed(specs[index], error)
                     continue
                 index = pool.busy.pop(slot)  # the process ended without an answer
-                code = pool.slots[slot][0].exitcode
-                pool.restart(slot)
+                code = pool.restart(slot)
                 deaths[index] += 1
                 if deaths[index] <= settings.retries:
                     todo.appendleft(index)
@@ -264,7 +273,11 @@ def run_slurm(worker: Worker, specs: Sequence[dict], keys: Sequence[str], failed
             finished = {key for key, _ in arrived_rows(rows)} | seen
             lost = [(s, k) for s, k in zip(chunk, chunk_keys) if k not in finished]
             if lost:
-                why = _one_line(job.exception() or RuntimeError("ended without its rows"))
+                try:
+                    cause = job.exception() or RuntimeError("ended without its rows")
+                except Exception as exc:  # no result at all: submitit says why
+                    cause = exc
+                why = _one_line(cause)
                 for spec, key in lost:
                     seen.add(key)
                     yield failed(spec, f"slurm task {job.job_id} failed: {why}")

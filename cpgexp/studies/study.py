@@ -82,14 +82,14 @@ def plan_hash(command: str, swept: list[str], specs: list[TrialSpec]) -> str:
 
 
 def config_difference(saved: dict, planned: dict, prefix: str = "") -> list[str]:
-    """`key: saved -> planned` for every leaf where two configs differ."""
+    """`key: saved in config.yaml, planned now` for every leaf where two configs differ."""
     found = []
     for key in sorted(set(saved) | set(planned)):
         a, b = saved.get(key, "(absent)"), planned.get(key, "(absent)")
         if isinstance(a, dict) and isinstance(b, dict):
             found += config_difference(a, b, f"{prefix}{key}.")
         elif a != b:
-            found.append(f"{prefix}{key}: {a!r} -> {b!r}")
+            found.append(f"{prefix}{key}: {a!r} in config.yaml, {b!r} now")
     return found
 
 
@@ -142,7 +142,7 @@ class Study:
         if arrived_rows(rows):
             with TrialTable(self.folder / "trials.csv", self.columns) as table:
                 finished = set(complete_trial_keys(self.folder / "trials.csv", self.columns))
-                self._merge(table, finished, (row for _, row in arrived_rows(rows)))
+                list(self._merge(table, finished, (row for _, row in arrived_rows(rows))))
 
     def run(self, todo: list[TrialSpec], jobs: int,
             executor: Executor | str = "local") -> Iterator[dict]:
