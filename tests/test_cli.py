@@ -10,6 +10,8 @@ from cpgexp.cli import app
 from cpgexp.config import from_dict
 from cpgexp.results import CORE_COLUMNS
 
+from conftest import SHORT, refused, snapshot
+
 runner = CliRunner()
 
 
@@ -87,41 +89,6 @@ def test_a_saved_config_reruns_to_the_same_row(tmp_path):
 # ----------------------------------------------------------------------------- misuse
 # Each misuse: exit 2, one line naming the problem, no traceback, nothing written, and an
 # existing results folder byte-identical afterwards.
-SHORT = ["sim.duration_s=1", "sim.hold_updates=20"]
-
-
-def snapshot(folder):
-    return {p.relative_to(folder): p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()}
-
-
-def refused(result, *words):
-    assert result.exit_code == 2, result.output
-    assert "Traceback" not in result.output
-    lines = [line for line in result.output.splitlines() if line.strip()]
-    assert len(lines) == 1 and lines[0].startswith("error:"), result.output
-    for word in words:
-        assert word in result.output, result.output
-
-
-@pytest.fixture(scope="module")
-def study(tmp_path_factory):
-    """A finished two-trial sweep; tests copy it before touching it."""
-    folder = tmp_path_factory.mktemp("study") / "sweep"
-    result = runner.invoke(app, ["sweep", "--out", str(folder), "--trials", "1", "--jobs", "1",
-                                 "feedback=pm,pr", *SHORT])
-    assert result.exit_code == 0, result.output
-    return folder
-
-
-@pytest.fixture
-def copied(study, tmp_path):
-    import shutil
-
-    target = tmp_path / "copy"
-    shutil.copytree(study, target)
-    return target
-
-
 @pytest.mark.parametrize("args, words", [
     (["run", "robot=looper"], ["robot='looper'", "train"]),
     (["run", "robot=biped3", "learner=nnrl"], ["robot='biped3'", "quadruped"]),

@@ -8,7 +8,6 @@ every finished row kept, each trial key exactly once after --resume."""
 import csv
 import os
 import resource
-import shutil
 import signal
 import subprocess
 import sys
@@ -21,44 +20,15 @@ from typer.testing import CliRunner
 from cpgexp.cli import app
 from cpgexp.results import read_trials
 
+from conftest import SHORT, refused, snapshot
+
 runner = CliRunner()
-SHORT = ["sim.duration_s=1", "sim.hold_updates=20"]
 CPGEXP = [sys.executable, "-m", "cpgexp.cli"]
 
 
 def rows(folder):
     with (folder / "trials.csv").open(newline="") as f:
         return list(csv.DictReader(f))
-
-
-def snapshot(folder):
-    return {p.relative_to(folder): p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()}
-
-
-def refused(result, *words):
-    assert result.exit_code == 2, result.output
-    assert "Traceback" not in result.output
-    lines = [line for line in result.output.splitlines() if line.strip()]
-    assert len(lines) == 1 and lines[0].startswith("error:"), result.output
-    for word in words:
-        assert word in result.output, result.output
-
-
-@pytest.fixture(scope="module")
-def study(tmp_path_factory):
-    """A finished two-trial sweep (PM, PR); tests copy it before touching it."""
-    folder = tmp_path_factory.mktemp("faults") / "sweep"
-    result = runner.invoke(app, ["sweep", "--out", str(folder), "--trials", "1", "--jobs", "1",
-                                 "feedback=pm,pr", *SHORT])
-    assert result.exit_code == 0, result.output
-    return folder
-
-
-@pytest.fixture
-def copied(study, tmp_path):
-    target = tmp_path / "copy"
-    shutil.copytree(study, target)
-    return target
 
 
 def edit_yaml(path, old, new):
