@@ -177,8 +177,8 @@ def run(
                                 f"seed {cfg.seed}, {cfg.sim.duration_s:g} s"):
                 row, folder = run_single(cfg, out, trace=trace, gui=gui)
         else:
-            row, folder = record_trial(cfg, out, trace, gui, video, size, video_fps, overlay,
-                                       video_from)
+            row, folder, video = record_trial(cfg, out, trace, gui, video, size, video_fps,
+                                              overlay, video_from)
     console.print(metrics_table(row, f"{cfg.feedback.name} · {cfg.scenario.name} · seed {cfg.seed}"))
     console.print(f"results: {folder}")
     if video is not None:
@@ -209,8 +209,9 @@ def check_video_options(video: Path | None, size: str, fps: float, cfg: Experime
 
 def record_trial(cfg: ExperimentConfig, out: Path | None, trace: bool, gui: bool, video: Path,
                  size: tuple[int, int], fps: float, overlay: bool,
-                 start_s: float) -> tuple[dict, Path]:
-    """run_single with a recorder on every update, under a progress bar of frames."""
+                 start_s: float) -> tuple[dict, Path, Path]:
+    """run_single with a recorder on every update, under a progress bar of frames; a bare
+    file name (no folder) is written into the run's results folder."""
     from rich.progress import (BarColumn, MofNCompleteColumn, Progress, TextColumn,
                                TimeElapsedColumn, TimeRemainingColumn)
 
@@ -220,6 +221,9 @@ def record_trial(cfg: ExperimentConfig, out: Path | None, trace: bool, gui: bool
     updates = sim.hold_updates + int(round(sim.duration_s * sim.control_hz))
     start = int(round(start_s * sim.control_hz))
     total = frame_count(updates - start, sim.control_hz, fps)
+    folder = new_run_dir("run", out, cfg.key())
+    if video.parent == Path("."):
+        video = folder / video.name
     progress = Progress(TextColumn(f"[bold]{video.name}"), BarColumn(), MofNCompleteColumn(),
                         TimeElapsedColumn(), TextColumn("ETA"), TimeRemainingColumn(),
                         console=console)
@@ -228,9 +232,10 @@ def record_trial(cfg: ExperimentConfig, out: Path | None, trace: bool, gui: bool
         recorder = TrialRecorder(video, sim.control_hz, fps, size, overlay,
                                  on_frame=lambda: progress.advance(task), start_update=start)
         try:
-            return run_single(cfg, out, trace=trace, gui=gui, on_update=recorder)
+            row, folder = run_single(cfg, folder, trace=trace, gui=gui, on_update=recorder)
         finally:
             recorder.close()
+    return row, folder, video
 
 
 @app.command("show-config")
@@ -523,7 +528,8 @@ def _reproduce_with_progress(repro, jobs: int, executor, command: str) -> None:
 
 @app.command()
 def prc(overrides: Optional[list[str]] = OverridesArg,
-        out: Path = typer.Option(Path("results/prc.png"), "--out", help="PNG to write")) -> None:
+        out: Optional[Path] = typer.Option(None, "--out", help="PNG to write (default: "
+                                           "prc.png in a new results/prc/ folder)")) -> None:
     """Phase-response curve of PM for the configured CPG and gain: where in the cycle a
     loaded leg lingers (negative) or hurries (positive). Nothing is simulated."""
     from cpgexp.cpg.so2 import so2_weights
@@ -539,6 +545,11 @@ def prc(overrides: Optional[list[str]] = OverridesArg,
     weights = so2_weights(cfg.cpg.mi, cfg.cpg.diagonal, cfg.cpg.base)
     curves = {f"F/mg = {load:g}": phase_response(weights, cfg.cpg.bias, gain, load)
               for load in (0.25, 0.5)}
+    if out is None:
+        with refusals():
+            folder = new_run_dir("prc", None, cfg.key())
+        (folder / "config.yaml").write_text(cfg.to_yaml())
+        out = folder / "prc.png"
     try:
         out.parent.mkdir(parents=True, exist_ok=True)
     except OSError as exc:

@@ -204,3 +204,29 @@ def test_train_quick_writes_csvs_and_report_redraws_them(tmp_path):
     result = runner.invoke(app, ["report", str(tmp_path)])  # a folder of runs: seed curves
     assert result.exit_code == 0, result.output
     assert (tmp_path / "figures" / f"{tmp_path.name}_curves.png").is_file()
+
+
+def test_video_checks_come_before_the_video_extra_is_imported(monkeypatch, tmp_path):
+    import sys
+
+    monkeypatch.setitem(sys.modules, "imageio", None)  # as if cpgexp[video] were not installed
+    monkeypatch.setitem(sys.modules, "imageio_ffmpeg", None)
+    out = tmp_path / "x"
+    refused(runner.invoke(app, ["run", "--quick", "--out", str(out), "--video", "t.mp4",
+                                "--video-from", "99"]), "--video-from 99")
+    refused(runner.invoke(app, ["run", "--out", str(out), "--video", "t.mp4", "seed=-1"]), "seed=-1")
+    refused(runner.invoke(app, ["run", "--out", str(out), "--video", "t.mp4"]), "cpgexp[video]")
+    assert not out.exists()
+
+
+def test_prc_and_a_bare_video_name_write_into_a_results_folder(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    result = runner.invoke(app, ["prc"])
+    assert result.exit_code == 0, result.output
+    [figure] = (tmp_path / "results" / "prc").glob("*/prc.png")
+    assert (figure.parent / "config.yaml").is_file()
+    pytest.importorskip("imageio")
+    result = runner.invoke(app, ["run", "--out", "r", "--video", "t.gif", "--video-size", "64x64",
+                                 "--video-fps", "5", *SHORT])
+    assert result.exit_code == 0, result.output
+    assert (tmp_path / "r" / "t.gif").is_file() and not (tmp_path / "t.gif").exists()
