@@ -147,6 +147,15 @@ def test_bad_values_are_refused_before_anything_is_written(tmp_path, args, words
     assert time.perf_counter() - started < 30  # counted before composing, not after
 
 
+def test_slurm_without_slurm_is_refused_in_one_line(tmp_path, monkeypatch):
+    import shutil
+
+    monkeypatch.setattr(shutil, "which", lambda name: None)
+    refused(runner.invoke(app, ["sweep", "--out", str(tmp_path / "s"), "executor=slurm"]),
+            "srun not found", "executor.cluster=local")
+    assert not (tmp_path / "s").exists()
+
+
 def test_the_suggested_key_works():
     assert runner.invoke(app, ["show-config", "feedback.gain=0.3"]).exit_code == 0
 

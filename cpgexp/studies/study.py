@@ -9,6 +9,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+import shutil
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -193,6 +194,10 @@ def check_workers(jobs: int | None, executor: Executor) -> int:
             raise ConfigError(f"--jobs {jobs}: executor=slurm runs "
                               f"executor.array_parallelism={executor.array_parallelism} tasks at "
                               "once; set that instead")
+        if executor.cluster == "slurm" and shutil.which("srun") is None:
+            raise ConfigError("executor=slurm: no Slurm on this machine (srun not found); run on a "
+                              "login node, or try the same tasks locally with "
+                              "executor.cluster=local")
         return executor.array_parallelism
     jobs = jobs if jobs is not None else (os.cpu_count() or 1)
     if jobs < 1:
