@@ -23,6 +23,7 @@ import numpy as np
 import pandas as pd
 from omegaconf import OmegaConf
 
+from cpgexp.results import TEXT_COLUMNS
 from cpgexp.schema import ConfigError
 
 TESTS = ("compare", "value", "rate", "extreme", "correlation")
@@ -188,7 +189,7 @@ def read_tables(folder: Path, spec: dict) -> dict[str, pd.DataFrame]:
 
 def _read_csv(file: Path) -> pd.DataFrame | None:
     try:
-        return pd.read_csv(file)
+        return pd.read_csv(file, dtype=dict.fromkeys(TEXT_COLUMNS, str))  # a commit 596900: text
     except pd.errors.EmptyDataError:
         return None
 

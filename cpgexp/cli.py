@@ -72,6 +72,11 @@ class Terminated(KeyboardInterrupt):
     """SIGTERM (a scheduler, `kill`): handled exactly as Ctrl-C."""
 
 
+def stopped_by(exc: KeyboardInterrupt) -> tuple[str, int]:
+    """What stopped a run and the exit code a shell expects for it (128 + the signal)."""
+    return ("SIGTERM", 143) if isinstance(exc, Terminated) else ("Ctrl-C", 130)
+
+
 @contextmanager
 def stop_signals() -> Iterator[None]:
     """SIGTERM raises like Ctrl-C does, once (a second one during the clean-up is ignored)."""
@@ -315,14 +320,14 @@ def _run_with_progress(study: Study, todo: list, jobs: int, settings, hint: str)
                 progress.update(task, advance=1, rate=f"{successes}/{done}")
         except KeyboardInterrupt as exc:
             progress.stop()
-            why = "SIGTERM" if isinstance(exc, Terminated) else "Ctrl-C"
+            why, code = stopped_by(exc)
             study.log(f"stopped by {why}: {done} new rows saved")
             running = (f"; submitted tasks keep running and leave their rows in "
                        f"{study.folder / ROWS_DIR}, which --resume collects"
                        if isinstance(settings, SlurmExecutor) else "")
             errors.print(f"interrupted ({why}): {done} new rows saved{running}; {hint}",
                          highlight=False, soft_wrap=True)
-            raise typer.Exit(143 if isinstance(exc, Terminated) else 130)
+            raise typer.Exit(code)
         except (ResultsError, OSError) as exc:  # a full disk, a file size limit
             progress.stop()
             study.log(f"stopped: {exc}")
@@ -506,7 +511,7 @@ def _reproduce_with_progress(repro, jobs: int, executor, command: str) -> None:
                         TextColumn("success {task.fields[rate]}"), TimeElapsedColumn(),
                         TextColumn("ETA"), TimeRemainingColumn(), console=console)
     counts: dict[str, list[int]] = {}
-    with progress:
+    with progress, stop_signals():
         tasks = {r.name: progress.add_task(r.name, total=r.total, completed=r.done, rate="—")
                  for r in repro.runs}
         overall = progress.add_task("overall", total=sum(r.pending for r in repro.runs), rate="—")
@@ -519,11 +524,16 @@ def _reproduce_with_progress(repro, jobs: int, executor, command: str) -> None:
                 progress.update(overall, advance=1,
                                 rate=f"{sum(c[0] for c in counts.values())}/"
                                      f"{sum(c[1] for c in counts.values())}")
-        except KeyboardInterrupt:
+        except KeyboardInterrupt as exc:
             progress.stop()
-            errors.print(f"interrupted: every finished row is saved; continue with "
+            why, code = stopped_by(exc)
+            errors.print(f"interrupted ({why}): every finished row is saved; continue with "
                          f"`cpgexp reproduce {repro.paper} --resume {repro.folder}`")
-            raise typer.Exit(130)
+            raise typer.Exit(code)
+        except (ResultsError, OSError) as exc:  # a full disk, a file size limit
+            progress.stop()
+            fail(f"{exc if isinstance(exc, ResultsError) else exc.strerror}; every finished row "
+                 f"is saved; continue with `cpgexp reproduce {repro.paper} --resume {repro.folder}`")
 
 
 @app.command()

@@ -224,6 +224,20 @@ def _one_line(exc: BaseException) -> str:
     return f"{type(exc).__name__}: {lines[-1] if lines else ''}"[:300]
 
 
+def _task_end(job) -> str:
+    """Why a finished task left trials without rows, in one line (its state, its error)."""
+    try:
+        state = job.state
+    except Exception:  # the scheduler cannot say any more
+        state = "UNKNOWN"
+    try:
+        cause = job.exception()
+    except Exception as exc:  # no result at all: submitit says why
+        cause = exc
+    return f"state {state}" + (f", {_one_line(cause)}" if cause is not None else
+                               ", ended without the rows of its trials")
+
+
 def run_slurm(worker: Worker, specs: Sequence[dict], keys: Sequence[str], failed: Failed,
               settings: SlurmExecutor, folder: Path, rows: Path) -> Iterator[dict]:
     """Rows from a submitit job array as they arrive in `rows` (one file per trial, written
@@ -273,11 +287,7 @@ def run_slurm(worker: Worker, specs: Sequence[dict], keys: Sequence[str], failed
             finished = {key for key, _ in arrived_rows(rows)} | seen
             lost = [(s, k) for s, k in zip(chunk, chunk_keys) if k not in finished]
             if lost:
-                try:
-                    cause = job.exception() or RuntimeError("ended without its rows")
-                except Exception as exc:  # no result at all: submitit says why
-                    cause = exc
-                why = _one_line(cause)
+                why = _task_end(job)
                 for spec, key in lost:
                     seen.add(key)
                     yield failed(spec, f"slurm task {job.job_id} failed: {why}")

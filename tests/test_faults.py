@@ -7,7 +7,6 @@ every finished row kept, each trial key exactly once after --resume."""
 
 import csv
 import os
-import resource
 import signal
 import subprocess
 import sys
@@ -156,6 +155,14 @@ def test_slurm_without_slurm_is_refused_in_one_line(tmp_path, monkeypatch):
     assert not (tmp_path / "s").exists()
 
 
+def test_the_cli_starts_where_fcntl_does_not_exist():
+    """As on Windows: nothing imports fcntl at start-up (the lock comes from filelock)."""
+    code = ("import sys; sys.modules['fcntl'] = None; sys.argv = ['cpgexp', '--version']\n"
+            "from cpgexp.cli import main; main()")
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert result.returncode == 0 and result.stdout.startswith("cpgexp "), result.stderr
+
+
 def test_the_suggested_key_works():
     assert runner.invoke(app, ["show-config", "feedback.gain=0.3"]).exit_code == 0
 
@@ -206,6 +213,8 @@ def test_a_killed_worker_costs_nothing_but_a_rerun_of_its_trial(tmp_path):
 
 
 def test_a_full_disk_ends_in_one_line_and_a_resume_completes_the_study(tmp_path):
+    import resource
+
     out = tmp_path / "full"
 
     def limit():  # trials.csv may grow to 2 KB: the header and a few rows
