@@ -291,9 +291,18 @@ def read_trials(path: Path) -> tuple["pd.DataFrame", str | None]:
     except (pd.errors.ParserError, pd.errors.EmptyDataError, ValueError) as exc:
         raise ResultsError(f"{path}: not a readable table ({' '.join(str(exc).split())})") from None
     for column in header:
-        if COLUMN_TYPES.get(column) is bool:
-            table[column] = table[column].map({"True": True, "False": False, True: True,
-                                               False: False})
+        kind = COLUMN_TYPES.get(column)
+        if kind not in (int, float, bool):
+            continue
+        given = table[column]
+        typed = (given.map({"True": True, "False": False, True: True, False: False})
+                 if kind is bool else pd.to_numeric(given, errors="coerce"))
+        bad = typed.isna() & given.notna()
+        if bad.any():
+            row = int(bad.to_numpy().argmax())
+            raise ResultsError(f"{path} line {row + 2}: {column}={given.iloc[row]!r} is "
+                               f"{cell_problem(str(given.iloc[row]), kind)}; the table is corrupted")
+        table[column] = typed
     return table, note
 
 

@@ -96,6 +96,8 @@ def test_a_matching_resume_runs_nothing_and_may_change_only_the_executor(copied)
     (b"", ["empty"]),
     (b'study,trial_key\n"unterminated,x\n', ["not a readable table"]),
     (b"study,trial_key\n\xff\xfe,x\n", ["line 2", "not UTF-8"]),
+    (b"study,trial_key,cot\nsweep,0123456789ab,1.5\nsweep,0123456789ac,abc\n",
+     ["line 3", "cot='abc' is not a number"]),
 ])
 def test_report_refuses_an_unreadable_table_in_one_line(copied, content, words):
     (copied / "trials.csv").write_bytes(content)
