@@ -11,7 +11,7 @@ import signal
 import sys
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Iterator, Optional
+from typing import Callable, Iterator, Optional
 
 import typer
 from rich.console import Console
@@ -20,7 +20,7 @@ from rich.table import Table
 
 from cpgexp import __version__
 from cpgexp.config import ConfigError, ExperimentConfig, compose, compose_executor, split_executor
-from cpgexp.executors import ROWS_DIR, SlurmExecutor
+from cpgexp.executors import ROWS_DIR, LocalExecutor, SlurmExecutor
 from cpgexp.results import ResultsError, new_run_dir
 from cpgexp.studies.grid import QUICK
 from cpgexp.studies.study import (Study, check_robot_files, check_trial_robot, check_workers,
@@ -54,6 +54,8 @@ def refusals() -> Iterator[None]:
         yield
     except (ConfigError, ResultsError) as exc:
         fail(str(exc))
+    except OSError as exc:  # a full disk or a vanished folder while a folder is set up
+        fail(f"{exc.filename or 'writing'}: {exc.strerror or exc}")
 
 
 def _print_version(value: bool) -> None:
@@ -78,19 +80,29 @@ def stopped_by(exc: KeyboardInterrupt) -> tuple[str, int]:
 
 
 @contextmanager
-def stop_signals() -> Iterator[None]:
-    """SIGTERM raises like Ctrl-C does, once (a second one during the clean-up is ignored)."""
+def stop_signals(defer: bool = False) -> Iterator[Callable[[], None]]:
+    """SIGTERM raises like Ctrl-C does, once (a second one during the clean-up is ignored).
+    With `defer` (trials in this process) it raises at the next call of the check yielded,
+    after the trial in progress: a trial cut mid-step would leave its engine half-built."""
+    stop = []
+
     def on_term(signum, frame) -> None:
         signal.signal(signal.SIGTERM, signal.SIG_IGN)
-        raise Terminated()
+        stop.append(signum)
+        if not defer:
+            raise Terminated()
+
+    def check() -> None:
+        if stop:
+            raise Terminated()
 
     try:
         previous = signal.signal(signal.SIGTERM, on_term)
     except ValueError:  # not the main thread (a test runner's worker): nothing to install
-        yield
+        yield check
         return
     try:
-        yield
+        yield check
     finally:
         signal.signal(signal.SIGTERM, previous)
 
@@ -311,13 +323,15 @@ def _run_with_progress(study: Study, todo: list, jobs: int, settings, hint: str)
     progress = Progress(TextColumn("[bold]trials"), BarColumn(), MofNCompleteColumn(),
                         TextColumn("success {task.fields[rate]}"), TimeElapsedColumn(),
                         TextColumn("ETA"), TimeRemainingColumn(), console=console)
-    with progress, stop_signals():
+    in_process = jobs == 1 and isinstance(settings, LocalExecutor)
+    with progress, stop_signals(defer=in_process) as check_stop:
         task = progress.add_task("trials", total=len(todo), rate="—")
         try:
             for row in study.run(todo, jobs, settings):
                 done += 1
                 successes += bool(row.get("success"))
                 progress.update(task, advance=1, rate=f"{successes}/{done}")
+                check_stop()
         except KeyboardInterrupt as exc:
             progress.stop()
             why, code = stopped_by(exc)
@@ -511,7 +525,8 @@ def _reproduce_with_progress(repro, jobs: int, executor, command: str) -> None:
                         TextColumn("success {task.fields[rate]}"), TimeElapsedColumn(),
                         TextColumn("ETA"), TimeRemainingColumn(), console=console)
     counts: dict[str, list[int]] = {}
-    with progress, stop_signals():
+    in_process = jobs == 1 and isinstance(executor, LocalExecutor)
+    with progress, stop_signals(defer=in_process) as check_stop:
         tasks = {r.name: progress.add_task(r.name, total=r.total, completed=r.done, rate="—")
                  for r in repro.runs}
         overall = progress.add_task("overall", total=sum(r.pending for r in repro.runs), rate="—")
@@ -524,6 +539,7 @@ def _reproduce_with_progress(repro, jobs: int, executor, command: str) -> None:
                 progress.update(overall, advance=1,
                                 rate=f"{sum(c[0] for c in counts.values())}/"
                                      f"{sum(c[1] for c in counts.values())}")
+                check_stop()
         except KeyboardInterrupt as exc:
             progress.stop()
             why, code = stopped_by(exc)
