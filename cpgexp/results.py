@@ -314,7 +314,9 @@ class TrialTable:
         self.columns = columns
         drop_partial_last_line(path)
         new = not path.exists() or path.stat().st_size == 0
-        self._fd = os.open(path, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
+        # O_BINARY: Windows would otherwise turn each \n into \r\n
+        flags = os.O_WRONLY | os.O_APPEND | os.O_CREAT | getattr(os, "O_BINARY", 0)
+        self._fd = os.open(path, flags, 0o644)
         if new:
             self._write(columns)
 
