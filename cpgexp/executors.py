@@ -153,11 +153,13 @@ def error_row(spec: dict, why: str) -> dict:
 
 
 def run_trials(worker: Worker, specs: Sequence[dict], keys: Sequence[str], jobs: int,
-               executor: Executor | str, folder: Path, failed: Failed = error_row) -> Iterator[dict]:
-    """Rows of `specs` (identified by `keys`) on the chosen executor, as they finish."""
+               executor: Executor | str, folder: Path, failed: Failed = error_row,
+               notice: Callable[[str], None] | None = None) -> Iterator[dict]:
+    """Rows of `specs` (identified by `keys`) on the chosen executor, as they finish;
+    `notice` hears of each trial run again because its worker died."""
     settings = EXECUTORS[executor]() if isinstance(executor, str) else executor
     if isinstance(settings, LocalExecutor):
-        return run_local(worker, specs, jobs, failed, settings)
+        return run_local(worker, specs, jobs, failed, settings, notice)
     return run_slurm(worker, specs, keys, failed, settings, folder, folder / ROWS_DIR)
 
 
@@ -170,7 +172,8 @@ def _answer(conn: multiprocessing.connection.Connection) -> tuple | None:
 
 
 def run_local(worker: Worker, specs: Sequence[dict], jobs: int, failed: Failed = error_row,
-              settings: LocalExecutor | None = None) -> Iterator[dict]:
+              settings: LocalExecutor | None = None,
+              notice: Callable[[str], None] | None = None) -> Iterator[dict]:
     """Rows in completion order from `jobs` worker processes. A worker that dies costs only
     its own trial: it runs again (settings.retries times), then is the row `failed` gives."""
     settings = settings or LocalExecutor()
@@ -205,6 +208,9 @@ def run_local(worker: Worker, specs: Sequence[dict], jobs: int, failed: Failed =
                 deaths[index] += 1
                 if deaths[index] <= settings.retries:
                     todo.appendleft(index)
+                    if notice is not None:
+                        notice(f"worker died (exit code {code}) running trial {index + 1} of "
+                               f"this run; running it again")
                 else:
                     yield failed(specs[index], f"worker process died (exit code {code}) "
                                                f"{deaths[index]} times running this trial")

@@ -212,6 +212,7 @@ def test_a_killed_worker_costs_nothing_but_a_rerun_of_its_trial(tmp_path):
     assert study.returncode == 0, err
     assert "Traceback" not in err
     assert all(r["status"] in ("ok", "fell") for r in assert_complete(out, 4))
+    assert "worker died (exit code -9)" in (out / "study.log").read_text()
 
 
 def test_a_full_disk_ends_in_one_line_and_a_resume_completes_the_study(tmp_path):

@@ -152,7 +152,7 @@ class Study:
             return
         specs = [spec.as_dict() for spec in todo]
         rows = run_trials(run_spec, specs, [trial_key(spec) for spec in todo], jobs, executor,
-                          self.folder, self._failed)
+                          self.folder, self._failed, self.log)
         with TrialTable(self.folder / "trials.csv", self.columns) as table:
             finished = set(complete_trial_keys(self.folder / "trials.csv", self.columns))
             yield from self._merge(table, finished, rows)
