@@ -40,6 +40,7 @@ from omegaconf import OmegaConf
 
 from cpgexp import claim_stats
 from cpgexp.claim_stats import Test
+from cpgexp.results import TEXT_COLUMNS
 from cpgexp.schema import ConfigError
 
 TESTS = ("compare", "value", "rate", "extreme", "correlation")
@@ -261,7 +262,7 @@ def _once(table: pd.DataFrame) -> pd.DataFrame:
 
 def _read_csv(file: Path) -> pd.DataFrame | None:
     try:
-        return pd.read_csv(file)
+        return pd.read_csv(file, dtype=dict.fromkeys(TEXT_COLUMNS, str))  # a commit 596900: text
     except pd.errors.EmptyDataError:
         return None
 
