@@ -494,11 +494,15 @@ def bench(overrides: Optional[list[str]] = OverridesArg, out: Optional[Path] = O
 @app.command()
 def train(overrides: Optional[list[str]] = OverridesArg, out: Optional[Path] = OutOpt,
           quick: bool = typer.Option(False, "--quick",
-                                     help="the learner's quick_overrides: a short run that still learns")
+                                     help="the learner's quick_overrides: a short run that still learns"),
+          video: Optional[Path] = typer.Option(None, "--video",
+                                               help="also record the final evaluation episode: "
+                                                    "out.mp4 or out.gif (needs cpgexp[video])")
           ) -> None:
     """Learning: `robot=looper learner=cpg_actor_critic` or `robot=biped3 learner=nnrl`."""
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
+    check_video_options(video, "640x480", 30.0)
     with refusals():
         cfg, module, folder = open_training(list(overrides or []), quick, out)
     progress = Progress(TextColumn(f"[bold]{cfg.learner.name}"), BarColumn(), MofNCompleteColumn(),
@@ -513,7 +517,7 @@ def train(overrides: Optional[list[str]] = OverridesArg, out: Optional[Path] = O
                                   if k in row)
                 progress.update(task, completed=row["episode"], last=shown)
 
-        summary, figures = run_training(cfg, module, folder, on_row)
+        summary, figures = run_training(cfg, module, folder, on_row, video)
     table = Table(title=f"train {cfg.learner.name} on {cfg.robot.name}", header_style="bold")
     table.add_column("result")
     table.add_column("value", justify="right")
@@ -522,6 +526,8 @@ def train(overrides: Optional[list[str]] = OverridesArg, out: Optional[Path] = O
             table.add_row(key, _fmt(value))
     console.print(table)
     console.print(f"results: {folder}  (figures: {', '.join(p.name for p in figures)})")
+    if video is not None:
+        console.print(f"video: {video}")
 
 
 def main() -> None:

@@ -16,6 +16,7 @@ from cpgexp.looper.cpg_actor_critic import (
     basis_functions,
     centred_moving_average,
     compatible_features,
+    curve_rises,
     episode_reaching_fraction_of_plateau,
     log_policy,
     lstd_natural_gradient,
@@ -100,10 +101,21 @@ def test_moving_averages_and_plateau_episode_from_the_raw_curve() -> None:
     np.testing.assert_allclose(trailing_mean(np.array([5, 0, 0, 0, 0, 0, 10.0])), [5, 2.5, 5 / 3, 1.25, 1, 0, 2])
     ramp = np.concatenate([np.arange(11) / 10, np.ones(40)])
     # trailing 5-mean: index 11 (0.7 .. 1) gives 0.88, index 12 (0.8, 0.9, 1, 1, 1) 0.94
-    assert episode_reaching_fraction_of_plateau(ramp) == 13
-    assert episode_reaching_fraction_of_plateau(-ramp) is None
-    step = np.concatenate([np.zeros(6), np.ones(40)])  # a jump at episode 7
+    noisy = 0.01 * np.random.default_rng(0).standard_normal(51)
+    assert episode_reaching_fraction_of_plateau(ramp + noisy) == 13
+    assert np.isnan(episode_reaching_fraction_of_plateau(-ramp))
+    step = np.concatenate([np.zeros(6), np.ones(40)]) + noisy[:46]  # a jump at episode 7
     assert episode_reaching_fraction_of_plateau(step) == 11  # 5 of 5 needed for >= 0.9
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_no_plateau_is_read_from_a_flat_curve(seed) -> None:
+    """Flat noise around a positive level: the old read-off said episode 1 (90 % of its own
+    level at once); a curve that does not rise gives NaN."""
+    flat = 0.03 + 0.005 * np.random.default_rng(seed).standard_normal(100)
+    assert not curve_rises(flat)
+    assert np.isnan(episode_reaching_fraction_of_plateau(flat))
+    assert curve_rises(flat + np.linspace(0.0, 0.02, 100))
 
 
 def test_period_follows_the_configured_oscillator_constants() -> None:

@@ -1,11 +1,13 @@
 """NNRL learner: gradients, controller, and a quick training run that writes everything."""
 
+import math
+
 import numpy as np
 import pandas as pd
 import pytest
 
 from cpgexp.biped3.analytic import B
-from cpgexp.biped3.nnrl import MLP, decision, pd_torques, train
+from cpgexp.biped3.nnrl import MLP, _summary, decay_fraction, decision, pd_torques, train
 from cpgexp.learning import CsvLog
 from cpgexp.schema import NnrlConfig
 from cpgexp.studies.train import training_config
@@ -70,18 +72,22 @@ def _quick(tmp_path, name, *overrides):
     return cfg, summary
 
 
-def test_quick_training_learns_to_walk(tmp_path):
-    """`cpgexp train --quick robot=biped3 learner=nnrl` (seed 0): the trained actor walks more
-    steps than the untrained one on every evaluation seed. With the learning update replaced
-    by a no-op the two actors are the same and this fails."""
-    cfg, summary = _quick(tmp_path, "a")
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_quick_training_learns_to_walk(tmp_path, seed):
+    """`cpgexp train --quick robot=biped3 learner=nnrl seed=N`: the untrained actor falls on
+    every evaluation start and the trained one walks all 10 steps on every one. Checked by
+    hand: with the actor's update a no-op, or a random direction of the same size, this
+    fails for each of the three seeds."""
+    cfg, summary = _quick(tmp_path, "a", f"seed={seed}")
     ev = pd.read_csv(tmp_path / "a" / "evaluation.csv")
-    steps = ev.pivot(index="seed", columns="phase", values="steps_walked")
-    assert (steps["after"] > steps["before"]).all(), steps
-    assert summary["after_analytic_walked"] > summary["before_analytic_walked"]
+    before, after = ev[ev["phase"] == "before"], ev[ev["phase"] == "after"]
+    assert before["fell"].all(), before
+    assert (after["steps_walked"] == cfg.robot.max_steps).all() and not after["fell"].any(), after
+    assert summary["after_analytic_walked"] == cfg.learner.evaluation_seeds
     curve = pd.read_csv(tmp_path / "a" / "learning_curve.csv")
-    assert len(curve) == cfg.learner.episodes
-    assert {"rms_torso_rad", "actor_dw", "critic_dw", "mean_p_swing"} <= set(curve.columns)
+    assert len(curve) == summary["episodes"] <= cfg.learner.episodes
+    assert {"rms_torso_rad", "actor_dw", "critic_dw", "mean_p_swing", "discounted_return",
+            "steps_walked", "exploration_std"} <= set(curve.columns)
     traj = pd.read_csv(tmp_path / "a" / "trajectory.csv")
     assert traj[["u1", "u2"]].abs().max().max() <= cfg.robot.torque_limit_nm
 
@@ -94,3 +100,41 @@ def test_training_repeats_exactly(tmp_path):
     _quick(tmp_path, "d", "learner.episodes=5", "seed=1")
     assert (tmp_path / "b" / "learning_curve.csv").read_bytes() != \
         (tmp_path / "d" / "learning_curve.csv").read_bytes()
+
+
+def test_exploration_is_held_until_the_first_full_episode_then_decays():
+    held = NnrlConfig(exploration_schedule="first_full", exploration_decay_episodes=10)
+    assert decay_fraction(held, 80, None) == 0.0
+    assert decay_fraction(held, 15, 10) == pytest.approx(0.5)
+    assert decay_fraction(held, 40, 10) == 1.0
+    linear = NnrlConfig(episodes=11)
+    assert [decay_fraction(linear, k, None) for k in (0, 5, 10)] == pytest.approx([0, 0.5, 1])
+    with pytest.raises(ValueError, match=r"exploration_schedule.*episodes, first_full"):
+        NnrlConfig(exploration_schedule="adaptive")
+
+
+def _evaluation(seed, steps, fell):
+    return {"phase": "after", "model": "analytic", "seed": seed, "steps_walked": steps,
+            "fell": fell, "rms_torso_rad": 0.1, "max_abs_torso_rad": 0.2}
+
+
+def _posts(seed, distances):
+    return [{"model": "analytic", "seed": seed, "step": k, "dist_prev": d}
+            for k, d in enumerate([float("nan"), *distances])]
+
+
+def test_poincare_ratio_only_on_walking_episodes_and_nan_without_one():
+    """A falling episode's two post-impact distances (ratio 0.5 here) say nothing about a
+    limit cycle: only the walking seed's ratios (0.9) count, and none walking gives NaN."""
+    cfg = NnrlConfig(eval_models=["analytic"], walk_steps=4)
+    curve = [{"episode": 1, "steps_walked": 1, "fell": True, "return": -2.0,
+              "discounted_return": -2.0}]
+    walking, falling = _posts(0, [1.0, 0.9, 0.81, 0.729]), _posts(1, [1.0, 0.5])
+    before = [{**_evaluation(s, 1, True), "phase": "before"} for s in (0, 1)]
+    both = _summary(curve, before + [_evaluation(0, 4, False), _evaluation(1, 2, True)],
+                    walking + falling, cfg, max_steps=4)
+    assert both["poincare_analytic_median_ratio"] == pytest.approx(0.9)
+    assert both["poincare_analytic_episodes"] == 1
+    assert math.isnan(both["first_full_episode"])
+    none = _summary(curve, before + [_evaluation(1, 2, True)], falling, cfg, max_steps=4)
+    assert math.isnan(none["poincare_analytic_median_ratio"])

@@ -137,8 +137,9 @@ def _flat(net: MLP) -> np.ndarray:
 
 def run_episode(robot: Biped3Robot, actor: MLP, cfg: NnrlConfig, seed: int, max_steps: int,
                 rng: np.random.Generator | None = None, sigma: float = 0.0,
-                critic: MLP | None = None, record: bool = False) -> dict:
-    """Walk until a fall or max_steps heel strikes; learn online if a critic is given.
+                critic: MLP | None = None, record: bool = False, learn_actor: bool = True) -> dict:
+    """Walk until a fall or max_steps heel strikes; learn online if a critic is given
+    (the actor too unless learn_actor is false: the critic's warm-up).
 
     Returns the episode's numbers; with record=True also every control tick (torques as
     applied, after clipping) and every post-impact state (the Poincaré section).
@@ -193,7 +194,9 @@ def run_episode(robot: Biped3Robot, actor: MLP, cfg: NnrlConfig, seed: int, max_
             v_next = 0.0 if obs.fallen else critic.forward(_features(x))[0][0]
             delta = r + cfg.gamma * v_next - v[0]
             critic.ascend(critic.backward(c_cache, np.array([delta])), cfg.critic_lr)
-            actor.ascend(actor.backward(a_cache, delta * (a - mu)), cfg.actor_lr)
+            if learn_actor:
+                step = float(np.clip(delta, -cfg.actor_td_clip, cfg.actor_td_clip))
+                actor.ascend(actor.backward(a_cache, step * (a - mu)), cfg.actor_lr)
             deltas.append(abs(delta))
     chosen = np.mean(decisions, axis=0)
     out = {"return": ret, "discounted_return": disc, "steps_walked": obs.steps,
@@ -218,12 +221,13 @@ TICK_COLUMNS = ("t_s", "step", "stance_foot_x", "theta1", "theta2", "theta3", "d
                 "dtheta2", "dtheta3", "u1", "u2")
 
 
-def train(cfg: ExperimentConfig, out_dir: Path, log: CsvLog) -> dict:
+def train(cfg: ExperimentConfig, out_dir: Path, log: CsvLog, video: Path | None = None) -> dict:
     """Train on cfg.robot.model, evaluate before/after on learner.eval_models; log every table.
 
     Tables: learning_curve (one row per episode: returns, steps, torso statistics, the mean
     decision, ‖Δw‖ of actor and critic), evaluation, poincare, trajectory (one evaluation
     seed per phase and model, torques as applied). params.npz holds the trained nets.
+    video: the final evaluation episode (the last model and start, after training).
     """
     robot_cfg, lc = cfg.robot, cfg.learner
     max_steps = robot_cfg.max_steps
@@ -236,17 +240,23 @@ def train(cfg: ExperimentConfig, out_dir: Path, log: CsvLog) -> dict:
     critic = MLP(6, lc.hidden, 1, init_rng, out_tanh=False)
     untrained = copy.deepcopy(actor)
 
-    curve = []
+    curve: list[dict] = []
+    first_full: int | None = None
     robot = make_biped3(robot_cfg)
     try:
         for k in range(lc.episodes):
-            sigma = lc.exploration_std + k / max(lc.episodes - 1, 1) * (
-                lc.exploration_std_final - lc.exploration_std)
+            decayed = decay_fraction(lc, k, first_full)
+            sigma = lc.exploration_std + decayed * (lc.exploration_std_final - lc.exploration_std)
             world_seed, noise = train_streams(k)
-            ep = run_episode(robot, actor, lc, world_seed, max_steps, noise, sigma, critic)
+            ep = run_episode(robot, actor, lc, world_seed, max_steps, noise, sigma, critic,
+                             learn_actor=k >= lc.critic_warmup_episodes)
             row = {"episode": k + 1, **ep, "exploration_std": sigma}
             curve.append(row)
             log("learning_curve", **row)
+            if first_full is None and _full(ep, max_steps):
+                first_full = k
+            if decayed >= 1.0 and _stable(curve, lc.stable_episodes, max_steps):
+                break
     finally:
         robot.close()
     np.savez(Path(out_dir) / "params.npz", **{f"actor_{k}": v for k, v in actor.params.items()},
@@ -272,9 +282,40 @@ def train(cfg: ExperimentConfig, out_dir: Path, log: CsvLog) -> dict:
                         for t in ep["ticks"]:
                             log("trajectory", phase=phase, model=model, seed=e,
                                 **dict(zip(TICK_COLUMNS, t)))
+                final = (model, e, ep["ticks"])
         finally:
             robot.close()
+    if video is not None:
+        from cpgexp.biped3.video import write_biped_video
+
+        model, e, ticks = final
+        write_biped_video(video, ticks, robot_cfg,
+                          f"after training, learner seed {cfg.seed}, {model}, start {e}")
     return _summary(curve, evaluation, poincare, lc, max_steps)
+
+
+def decay_fraction(cfg: NnrlConfig, episode: int, first_full: int | None) -> float:
+    """How far σ has decayed (0 → 1) at 0-based training episode `episode`.
+
+    episodes: linearly over all episodes (the earlier schedule: σ shrinks on a policy that
+    still always falls, and with it the actor's step, which froze learning). first_full: σ is
+    held until the first full episode (the one before `episode`), then decays over
+    exploration_decay_episodes, so exploration lasts until walking has been found."""
+    if cfg.exploration_schedule == "episodes":
+        return episode / max(cfg.episodes - 1, 1)
+    if first_full is None:
+        return 0.0
+    return min((episode - first_full) / cfg.exploration_decay_episodes, 1.0)
+
+
+def _full(ep: dict, max_steps: int) -> bool:
+    return ep["steps_walked"] >= max_steps and not ep["fell"]
+
+
+def _stable(curve: list[dict], window: int, max_steps: int) -> bool:
+    """Train until stable (the paper: learning continues until the robot retains its
+    stability): the last `window` training episodes all full; window 0 never stops early."""
+    return window > 0 and len(curve) >= window and all(_full(r, max_steps) for r in curve[-window:])
 
 
 def _poincare_rows(model: str, seed: int, posts: list[np.ndarray]) -> list[dict]:
@@ -293,25 +334,38 @@ def _poincare_rows(model: str, seed: int, posts: list[np.ndarray]) -> list[dict]
 def _summary(curve: list[dict], evaluation: list[dict], poincare: list[dict],
              cfg: NnrlConfig, max_steps: int) -> dict:
     """The numbers the issue's 'Done when' asks for; `walked` = walk_steps (capped by the
-    episode's max_steps) without a fall, so a --quick run's 10-step episodes can count."""
+    episode's max_steps) without a fall, so a --quick run's 10-step episodes can count.
+
+    A number that cannot be read is NaN, never left out: first_full_episode when no training
+    episode walked them all, the Poincaré ratio when no evaluation episode walked (a falling
+    episode's few post-impact states say nothing about a limit cycle)."""
     walk_steps = min(cfg.walk_steps, max_steps)
+    last = curve[-10:]
     out: dict = {"objective": cfg.objective, "learn_gains": cfg.learn_gains,
                  "episodes": len(curve), "walk_steps": walk_steps,
-                 "first_full_episode": next((r["episode"] for r in curve
-                                             if r["steps_walked"] >= max_steps), None),
-                 "final_return_mean10": float(np.mean([r["return"] for r in curve[-10:]]))}
+                 "stable": _stable(curve, cfg.stable_episodes, max_steps),
+                 "first_full_episode": next((r["episode"] for r in curve if _full(r, max_steps)),
+                                            math.nan),
+                 "final_return_mean10": float(np.mean([r["return"] for r in last])),
+                 "final_discounted_return_mean10": float(np.mean([r["discounted_return"]
+                                                                  for r in last])),
+                 "final_steps_mean10": float(np.mean([r["steps_walked"] for r in last]))}
     for model in cfg.eval_models:
+        walking = set()
         for phase in ("before", "after"):
             rows = [e for e in evaluation if e["model"] == model and e["phase"] == phase]
             key = f"{phase}_{model}"
-            out[f"{key}_walked"] = sum(e["steps_walked"] >= walk_steps and not e["fell"]
-                                       for e in rows)
+            walks = [e["steps_walked"] >= walk_steps and not e["fell"] for e in rows]
+            out[f"{key}_walked"] = sum(walks)
             out[f"{key}_fell"] = sum(e["fell"] for e in rows)
             out[f"{key}_steps"] = [e["steps_walked"] for e in rows]
             out[f"{key}_rms_torso_rad"] = float(np.mean([e["rms_torso_rad"] for e in rows]))
             out[f"{key}_max_abs_torso_rad"] = float(max(e["max_abs_torso_rad"] for e in rows))
+            if phase == "after":
+                walking = {e["seed"] for e, w in zip(rows, walks) if w}
         d = [[p["dist_prev"] for p in poincare if p["model"] == model and p["seed"] == s
-              and p["step"] > 0] for s in sorted({p["seed"] for p in poincare})]
+              and p["step"] > 0] for s in sorted(walking)]
         ratios = [b / a for ds in d for a, b in zip(ds[:-1], ds[1:]) if a > 1e-12]
-        out[f"poincare_{model}_median_ratio"] = float(np.median(ratios)) if ratios else None
+        out[f"poincare_{model}_median_ratio"] = float(np.median(ratios)) if ratios else math.nan
+        out[f"poincare_{model}_episodes"] = len(walking)
     return out

@@ -46,7 +46,7 @@ import json
 import math
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Callable
 
 import numpy as np
 
@@ -54,6 +54,7 @@ from cpgexp.cpg.two_neuron import TwoNeuronOscillators, actuator_commands, measu
 from cpgexp.learning import EVALUATION_STREAM, CsvLog, episode_streams
 from cpgexp.looper.world import LooperObs, LooperWorld
 from cpgexp.schema import PAPER_INITIAL_THETA, CpgActorCriticConfig
+from cpgexp.video import open_writer
 
 if TYPE_CHECKING:
     from cpgexp.config import ExperimentConfig
@@ -62,6 +63,8 @@ ROBOT = "looper"
 # Printed in the paper after 100 episodes on its robot; a reference, never a measurement here.
 PAPER_REPORTED_THETA_AFTER_100 = (0.0007, -0.0064, -0.0027, -0.0011, -0.0102, 0.0017)
 PLATEAU_WINDOW = 5  # trailing mean over the raw curve for the plateau read-off
+RISE_WINDOW = 10  # first and last episodes compared by curve_rises (and the plateau's level)
+VIDEO_SIZE = (640, 480)  # train --video frames (width, height)
 
 
 # --- actor (eq. 5) -------------------------------------------------------------------------
@@ -188,10 +191,12 @@ def run_episode(
     steps: int,
     streams: tuple[int, np.random.Generator],
     period_s: float,
+    on_step: Callable[[LooperWorld], None] | None = None,
 ) -> Episode:
     """One episode of the stochastic policy π_θ from a seeded random small CPG state.
 
-    streams: (world seed, noise generator) from cpgexp.learning.episode_streams.
+    streams: (world seed, noise generator) from cpgexp.learning.episode_streams; on_step
+    sees the world after each control period (the video's frames).
     """
     cfg = learner_cfg
     world_seed, rng = streams
@@ -220,6 +225,8 @@ def run_episode(
         psi[t] = compatible_features(u, theta, features, cfg.noise_std)
         phi[t] = features_now
         observation = world.step(actuator_commands(oscillators.step(u)))
+        if on_step is not None:
+            on_step(world)
         centre_x[t + 1] = observation.xyz[0, 0]
         rewards[t] = (observation.camera_x[0] - seen_x) / dt
         seen_x = observation.camera_x[0]
@@ -260,29 +267,44 @@ def centred_moving_average(values: np.ndarray, window: int) -> np.ndarray:
     return (cumulative[high] - cumulative[low]) / (high - low)
 
 
-def episode_reaching_fraction_of_plateau(raw: np.ndarray, fraction: float = 0.9) -> int | None:
+def curve_rises(raw: np.ndarray, window: int = RISE_WINDOW) -> bool:
+    """Whether the last `window` raw episodes beat the first `window` by more than twice the
+    standard error of the difference of their means: the test a curve must pass before a
+    plateau is read from it (flat noise fails it, about 2 % of the time by chance)."""
+    raw = np.asarray(raw, dtype=float)
+    if raw.size < 2 * window:
+        return False
+    first, last = raw[:window], raw[-window:]
+    standard_error = math.sqrt((first.var(ddof=1) + last.var(ddof=1)) / window)
+    return bool(last.mean() - first.mean() > 2.0 * standard_error)
+
+
+def episode_reaching_fraction_of_plateau(raw: np.ndarray, fraction: float = 0.9) -> float:
     """First episode (1-based) whose trailing 5-episode mean of the raw curve reaches
     `fraction` of the plateau, the mean of the last 10 raw episodes.
 
-    None if the plateau is not positive (no forward progress to reach a fraction of).
+    NaN unless the curve rises (curve_rises) to a positive plateau: on a flat curve the
+    trailing mean reaches 90 % of its own level at once, which would read as learning in
+    one episode. NaN, not None, so a median over seeds sees it instead of dropping it.
     """
     raw = np.asarray(raw, dtype=float)
-    plateau = float(np.mean(raw[-10:]))
-    if plateau <= 0.0:
-        return None
+    plateau = float(np.mean(raw[-RISE_WINDOW:]))
+    if plateau <= 0.0 or not curve_rises(raw):
+        return math.nan
     return int(np.flatnonzero(trailing_mean(raw) >= fraction * plateau)[0]) + 1
 
 
 # --- training ------------------------------------------------------------------------------
 
 
-def train(cfg: ExperimentConfig, out_dir: Path, log: CsvLog) -> dict:
+def train(cfg: ExperimentConfig, out_dir: Path, log: CsvLog, video: Path | None = None) -> dict:
     """Learn θ for learner.episodes episodes, evaluate π_θ before and after; log every table.
 
     Tables: learning_curve (per episode: mean reward as the camera saw it, true distance,
     θ before the update, ‖Δθ‖), evaluation (per seed and phase), evaluation_x1 (true x1
     traces). Evaluation runs the stochastic policy π_θ that was trained (noise on), so its
-    rewards are comparable with the learning curve.
+    rewards are comparable with the learning curve. video: the final evaluation episode
+    (after training, the last start), one frame per control period from the world's camera.
     """
     robot_cfg, lc = cfg.robot, cfg.learner
     if lc.episode_s > robot_cfg.episode_s:
@@ -317,7 +339,15 @@ def train(cfg: ExperimentConfig, out_dir: Path, log: CsvLog) -> dict:
         distances: dict[str, list[float]] = {"before": [], "after": []}
         for phase, policy in (("before", np.array(lc.initial_theta)), ("after", theta)):
             for e in range(lc.evaluation_seeds):
-                result = run_episode(world, policy, lc, steps, eval_streams(e), period_s)
+                final = video is not None and phase == "after" and e == lc.evaluation_seeds - 1
+                writer = open_writer(video, robot_cfg.control_hz) if final else None
+                try:
+                    result = run_episode(world, policy, lc, steps, eval_streams(e), period_s,
+                                         (lambda w: writer.append_data(w.render(*VIDEO_SIZE)))
+                                         if final else None)
+                finally:
+                    if writer is not None:
+                        writer.close()
                 distances[phase].append(result.distance_m)
                 log("evaluation", phase=phase, seed=e, distance_m=result.distance_m,
                     mean_reward=result.mean_reward)
@@ -336,6 +366,7 @@ def train(cfg: ExperimentConfig, out_dir: Path, log: CsvLog) -> dict:
         "theta_learned": theta.tolist(),
         "mean_reward_first_10": float(np.mean(rewards[:10])),
         "mean_reward_last_10": float(np.mean(rewards[-10:])),
+        "curve_rises": curve_rises(rewards),
         "episode_90pct_plateau": episode_reaching_fraction_of_plateau(rewards),
         "evaluation_distance_before_m": float(np.mean(distances["before"])),
         "evaluation_distance_after_m": float(np.mean(distances["after"])),

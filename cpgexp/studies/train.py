@@ -68,14 +68,16 @@ def open_training(overrides: list[str], quick: bool, out: Path | None
 
 
 def run_training(cfg: ExperimentConfig, module: ModuleType, folder: Path,
-                 on_row: Callable[[str, dict], None] | None = None) -> tuple[dict[str, Any], list[Path]]:
-    """Train into folder (CSVs, summary.json) and draw its figures; on_row sees each logged row."""
+                 on_row: Callable[[str, dict], None] | None = None,
+                 video: Path | None = None) -> tuple[dict[str, Any], list[Path]]:
+    """Train into folder (CSVs, summary.json) and draw its figures; on_row sees each logged
+    row; video (checked by the caller): the final evaluation episode."""
     from cpgexp.report import draw_learner
 
     with CsvLog(folder) as log:
         if on_row is not None:
             log.listeners.append(on_row)
-        summary = module.train(cfg, folder, log)
+        summary = module.train(cfg, folder, log, video=video)
     (folder / "summary.json").write_text(json.dumps(summary, indent=2, default=float) + "\n")
     return summary, draw_learner(folder)
 
