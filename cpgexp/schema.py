@@ -17,7 +17,7 @@ LEGS = ("RF", "RH", "LF", "LH")  # the quadruped's legs, in the order of every p
 BIPED_MODELS = ("analytic", "pybullet")
 PAPER_INITIAL_THETA = (0.0006, 0.0001, 0.0012, -0.0005, -0.0004, 0.0011)
 NNRL_OBJECTIVES = ("torso", "survival")
-NNRL_EXPLORATION = ("episodes", "first_full")  # how the biped actor's σ decays (NnrlConfig)
+NNRL_EXPLORATION = ("episodes", "check")  # how the biped actor's σ decays (NnrlConfig)
 NNRL_GAINS = ("p_swing", "k_swing", "p_torso", "k_torso")  # the eq. 6 gains, in the actor's order
 
 
@@ -546,18 +546,18 @@ class NnrlConfig:
     """Actor-critic hyper-parameters, controller gains (eq. 6), objective and evaluation."""
 
     name: str = "nnrl"
-    episodes: int = 150                  # training episodes (the paper's "iterations"); the cap with stable_episodes
-    stable_episodes: int = 0             # stop once this many consecutive full episodes end the decay (0: run all)
+    episodes: int = 400                  # training episodes (the paper's "iterations"): the cap
+    check_every: int = 5                 # a noise-free check episode after every this many (0: none)
+    stable_checks: int = 4               # stop once this many checks in a row walk all steps, σ decayed (0: run all)
     hidden: int = 16                     # hidden units of each perceptron
-    actor_lr: float = 0.1
-    actor_td_clip: float = 1e3           # |δ| the actor's step sees at most (a fall's unpredicted δ ≈ 2)
+    actor_lr: float = 0.03               # 0.1 × TD errors of ~2 at unpredicted falls jumped the policy away
     critic_lr: float = 0.01
-    critic_warmup_episodes: int = 0      # episodes at the start in which only the critic learns
+    critic_warmup_episodes: int = 20     # episodes at the start in which only the critic learns
     gamma: float = 0.9                   # discount per walking step
     exploration_std: float = 0.15        # σ of the actor's noise at the start (unit outputs)
     exploration_std_final: float = 0.02  # σ at the end of the decay
-    exploration_schedule: str = "episodes"  # episodes: linear over all episodes | first_full: held, then decay
-    exploration_decay_episodes: int = 50  # first_full: episodes of linear decay after the first full one
+    exploration_schedule: str = "check"  # check: held until a check walks, then decay | episodes: linear over all
+    exploration_decay_episodes: int = 30  # check: episodes of linear decay after the first full check
     init_weight_scale: float = 0.1       # actor output-layer init scale: μ starts near 0
     max_target_rad: float = 0.5          # |θ_d| bound
     p_swing: float = 200.0               # N m / rad (nominal with learn_gains)
@@ -575,13 +575,14 @@ class NnrlConfig:
     eval_models: list[str] = field(default_factory=lambda: ["analytic", "pybullet"])
     walk_steps: int = 30                 # "walks": this many steps (capped by robot.max_steps), no fall
     quick_overrides: list[str] = field(default_factory=lambda: [  # --quick: before the user's overrides
-        "learner.episodes=40", "learner.evaluation_seeds=3", "learner.eval_models=[analytic]",
-        "robot.max_steps=10"])
+        "learner.episodes=150", "learner.evaluation_seeds=3", "learner.eval_models=[analytic]",
+        "robot.max_steps=10"])  # the default schedule; stops when stable (80-95 episodes on seeds 10-12)
 
     def __post_init__(self) -> None:
         for name, low, high in (("episodes", 1, 1e6), ("hidden", 1, 4096),
                                 ("evaluation_seeds", 1, 1000), ("walk_steps", 1, 1e6),
-                                ("stable_episodes", 0, 1e6), ("exploration_decay_episodes", 1, 1e6),
+                                ("check_every", 0, 1e6), ("stable_checks", 0, 1e6),
+                                ("exploration_decay_episodes", 1, 1e6),
                                 ("critic_warmup_episodes", 0, 1e6)):
             check_range(self, name, low, high)
             if not isinstance(getattr(self, name), int):
@@ -589,10 +590,12 @@ class NnrlConfig:
         for name in ("actor_lr", "critic_lr", "exploration_std", "init_weight_scale",
                      "max_target_rad", "torso_scale_rad"):
             check_range(self, name, 0.0, 10.0, low_open=True)
-        check_range(self, "actor_td_clip", 0.0, 1e6, low_open=True)
         if self.exploration_schedule not in NNRL_EXPLORATION:
             raise ValueError(f"NnrlConfig.exploration_schedule={self.exploration_schedule!r} is not "
                              f"valid; valid: {', '.join(NNRL_EXPLORATION)}")
+        if (self.exploration_schedule == "check" or self.stable_checks) and not self.check_every:
+            raise ValueError("NnrlConfig.check_every=0 gives no checks for exploration_schedule=check "
+                             "or stable_checks to read; valid: check_every >= 1")
         check_range(self, "gamma", 0.0, 1.0)
         check_range(self, "exploration_std_final", 0.0, self.exploration_std)
         for name in NNRL_GAINS:

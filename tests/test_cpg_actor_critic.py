@@ -139,16 +139,18 @@ def _quick(out: Path, *overrides: str) -> dict:
         return train(cfg, out, log)
 
 
-def test_quick_training_moves_the_robot_further(tmp_path) -> None:
-    """`cpgexp train --quick robot=looper learner=cpg_actor_critic` (seed 0): the evaluation
-    distance after learning exceeds the one before. With the θ update replaced by a no-op
-    the two policies are the same and this fails."""
-    summary = _quick(tmp_path / "a")
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_quick_training_moves_the_robot_further(tmp_path, seed) -> None:
+    """`cpgexp train --quick robot=looper learner=cpg_actor_critic seed=N`: the mean
+    evaluation distance after learning exceeds the one before by at least 0.1 m (before:
+    about 0.48 m; measured after: 0.62-0.66 m). Checked by hand: with the θ update a no-op,
+    or a random direction of the same size, this fails for each of the three seeds."""
+    summary = _quick(tmp_path / "a", f"seed={seed}")
     out = tmp_path / "a"
     evaluation = pd.read_csv(out / "evaluation.csv")
     distance = evaluation.groupby("phase")["distance_m"].mean()
-    assert distance["after"] > distance["before"], distance
-    assert summary["evaluation_distance_after_m"] > summary["evaluation_distance_before_m"]
+    assert distance["after"] > distance["before"] + 0.1, distance
+    assert summary["evaluation_distance_after_m"] == pytest.approx(distance["after"])
     curve = pd.read_csv(out / "learning_curve.csv")
     assert list(curve.columns) == ["episode", "mean_reward", "distance_m"] + \
         [f"theta_{i}" for i in range(1, 7)] + ["theta_dw"]

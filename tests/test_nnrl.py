@@ -103,14 +103,16 @@ def test_training_repeats_exactly(tmp_path):
 
 
 def test_exploration_is_held_until_the_first_full_episode_then_decays():
-    held = NnrlConfig(exploration_schedule="first_full", exploration_decay_episodes=10)
+    held = NnrlConfig(exploration_schedule="check", check_every=5, exploration_decay_episodes=10)
     assert decay_fraction(held, 80, None) == 0.0
     assert decay_fraction(held, 15, 10) == pytest.approx(0.5)
     assert decay_fraction(held, 40, 10) == 1.0
-    linear = NnrlConfig(episodes=11)
+    linear = NnrlConfig(episodes=11, exploration_schedule="episodes")
     assert [decay_fraction(linear, k, None) for k in (0, 5, 10)] == pytest.approx([0, 0.5, 1])
-    with pytest.raises(ValueError, match=r"exploration_schedule.*episodes, first_full"):
+    with pytest.raises(ValueError, match=r"exploration_schedule.*episodes, check"):
         NnrlConfig(exploration_schedule="adaptive")
+    with pytest.raises(ValueError, match=r"check_every=0.*valid: check_every >= 1"):
+        NnrlConfig(exploration_schedule="check", check_every=0)
 
 
 def _evaluation(seed, steps, fell):
@@ -128,7 +130,7 @@ def test_poincare_ratio_only_on_walking_episodes_and_nan_without_one():
     limit cycle: only the walking seed's ratios (0.9) count, and none walking gives NaN."""
     cfg = NnrlConfig(eval_models=["analytic"], walk_steps=4)
     curve = [{"episode": 1, "steps_walked": 1, "fell": True, "return": -2.0,
-              "discounted_return": -2.0}]
+              "discounted_return": -2.0, "check_full": float("nan")}]
     walking, falling = _posts(0, [1.0, 0.9, 0.81, 0.729]), _posts(1, [1.0, 0.5])
     before = [{**_evaluation(s, 1, True), "phase": "before"} for s in (0, 1)]
     both = _summary(curve, before + [_evaluation(0, 4, False), _evaluation(1, 2, True)],

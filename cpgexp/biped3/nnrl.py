@@ -195,8 +195,7 @@ def run_episode(robot: Biped3Robot, actor: MLP, cfg: NnrlConfig, seed: int, max_
             delta = r + cfg.gamma * v_next - v[0]
             critic.ascend(critic.backward(c_cache, np.array([delta])), cfg.critic_lr)
             if learn_actor:
-                step = float(np.clip(delta, -cfg.actor_td_clip, cfg.actor_td_clip))
-                actor.ascend(actor.backward(a_cache, step * (a - mu)), cfg.actor_lr)
+                actor.ascend(actor.backward(a_cache, delta * (a - mu)), cfg.actor_lr)
             deltas.append(abs(delta))
     chosen = np.mean(decisions, axis=0)
     out = {"return": ret, "discounted_return": disc, "steps_walked": obs.steps,
@@ -241,6 +240,7 @@ def train(cfg: ExperimentConfig, out_dir: Path, log: CsvLog, video: Path | None 
     untrained = copy.deepcopy(actor)
 
     curve: list[dict] = []
+    checks: list[float] = []
     first_full: int | None = None
     robot = make_biped3(robot_cfg)
     try:
@@ -250,12 +250,18 @@ def train(cfg: ExperimentConfig, out_dir: Path, log: CsvLog, video: Path | None 
             world_seed, noise = train_streams(k)
             ep = run_episode(robot, actor, lc, world_seed, max_steps, noise, sigma, critic,
                              learn_actor=k >= lc.critic_warmup_episodes)
-            row = {"episode": k + 1, **ep, "exploration_std": sigma}
+            check = math.nan
+            if lc.check_every and (k + 1) % lc.check_every == 0:
+                check = float(_full(run_episode(robot, actor, lc, world_seed, max_steps), max_steps))
+                checks.append(check)
+            row = {"episode": k + 1, **ep, "exploration_std": sigma, "check_full": check}
             curve.append(row)
             log("learning_curve", **row)
-            if first_full is None and _full(ep, max_steps):
+            if first_full is None and check == 1.0:
                 first_full = k
-            if decayed >= 1.0 and _stable(curve, lc.stable_episodes, max_steps):
+            elif check == 0.0:  # walking lost: explore again (σ back to its start value)
+                first_full = None
+            if decayed >= 1.0 and _stable(checks, lc.stable_checks):
                 break
     finally:
         robot.close()
@@ -298,9 +304,11 @@ def decay_fraction(cfg: NnrlConfig, episode: int, first_full: int | None) -> flo
     """How far σ has decayed (0 → 1) at 0-based training episode `episode`.
 
     episodes: linearly over all episodes (the earlier schedule: σ shrinks on a policy that
-    still always falls, and with it the actor's step, which froze learning). first_full: σ is
-    held until the first full episode (the one before `episode`), then decays over
-    exploration_decay_episodes, so exploration lasts until walking has been found."""
+    still always falls, and with it the actor's step, which froze learning). check: σ is
+    held until the noise-free check after episode `first_full` walked every step, then
+    decays over exploration_decay_episodes while the checks keep walking (a failed check
+    resets first_full), so exploration lasts until walking is found and kept (a noisy
+    episode need not walk all steps for that: σ = 0.15 alone can trip the robot)."""
     if cfg.exploration_schedule == "episodes":
         return episode / max(cfg.episodes - 1, 1)
     if first_full is None:
@@ -312,10 +320,10 @@ def _full(ep: dict, max_steps: int) -> bool:
     return ep["steps_walked"] >= max_steps and not ep["fell"]
 
 
-def _stable(curve: list[dict], window: int, max_steps: int) -> bool:
+def _stable(checks: list[float], window: int) -> bool:
     """Train until stable (the paper: learning continues until the robot retains its
-    stability): the last `window` training episodes all full; window 0 never stops early."""
-    return window > 0 and len(curve) >= window and all(_full(r, max_steps) for r in curve[-window:])
+    stability): the last `window` noise-free checks all walked every step; 0 never stops."""
+    return window > 0 and len(checks) >= window and all(c == 1.0 for c in checks[-window:])
 
 
 def _poincare_rows(model: str, seed: int, posts: list[np.ndarray]) -> list[dict]:
@@ -343,7 +351,10 @@ def _summary(curve: list[dict], evaluation: list[dict], poincare: list[dict],
     last = curve[-10:]
     out: dict = {"objective": cfg.objective, "learn_gains": cfg.learn_gains,
                  "episodes": len(curve), "walk_steps": walk_steps,
-                 "stable": _stable(curve, cfg.stable_episodes, max_steps),
+                 "stable": _stable([r["check_full"] for r in curve
+                                    if not math.isnan(r["check_full"])], cfg.stable_checks),
+                 "first_full_check_episode": next((r["episode"] for r in curve
+                                                   if r["check_full"] == 1.0), math.nan),
                  "first_full_episode": next((r["episode"] for r in curve if _full(r, max_steps)),
                                             math.nan),
                  "final_return_mean10": float(np.mean([r["return"] for r in last])),
