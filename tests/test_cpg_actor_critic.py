@@ -160,6 +160,18 @@ def test_quick_training_moves_the_robot_further(tmp_path, seed) -> None:
     assert params["paper_reference_not_measured"]["theta_after_100_episodes"][1] == -0.0064
 
 
+def test_video_shows_the_final_evaluation_episode(tmp_path) -> None:
+    """`train --video`: one camera frame per 20 Hz control period of the last evaluation
+    episode (1 s here: 20 frames)."""
+    imageio = pytest.importorskip("imageio.v3")
+    cfg = training_config(["robot=looper", "learner=cpg_actor_critic", "learner.episodes=1",
+                           "learner.episode_s=1", "learner.evaluation_seeds=1"], quick=True)
+    with CsvLog(tmp_path) as log:
+        train(cfg, tmp_path, log, video=tmp_path / "final.gif")
+    frames = imageio.imread(tmp_path / "final.gif")
+    assert len(frames) == 20 and frames.shape[1:3] == (480, 640)
+
+
 def test_training_repeats_exactly_and_depends_on_the_seed(tmp_path) -> None:
     overrides = ("learner.episodes=2", "learner.episode_s=5", "learner.evaluation_seeds=1")
     _quick(tmp_path / "b", *overrides)

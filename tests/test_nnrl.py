@@ -140,3 +140,17 @@ def test_poincare_ratio_only_on_walking_episodes_and_nan_without_one():
     assert math.isnan(both["first_full_episode"])
     none = _summary(curve, before + [_evaluation(1, 2, True)], falling, cfg, max_steps=4)
     assert math.isnan(none["poincare_analytic_median_ratio"])
+
+
+def test_video_shows_the_final_evaluation_episode(tmp_path):
+    """`train --video`: one frame per round(100 Hz / 30 fps) = 3 control ticks of the last
+    evaluation episode after training (here the only one, so trajectory.csv holds it)."""
+    imageio = pytest.importorskip("imageio.v3")
+    cfg = training_config(["robot=biped3", "learner=nnrl", "learner.episodes=2",
+                           "learner.evaluation_seeds=1"], quick=True)
+    with CsvLog(tmp_path) as log:
+        train(cfg, tmp_path, log, video=tmp_path / "final.gif")
+    traj = pd.read_csv(tmp_path / "trajectory.csv")
+    ticks = (traj["phase"] == "after").sum()
+    frames = imageio.imread(tmp_path / "final.gif")
+    assert len(frames) == math.ceil(ticks / 3) and frames.shape[1:3] == (320, 640)
