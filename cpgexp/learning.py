@@ -1,4 +1,4 @@
-"""Learners behind one interface: `train(cfg, out_dir, log) -> summary`.
+"""Learners behind one interface: `train(cfg, out_dir, log, video=None) -> summary`.
 
 Every learner module exposes ROBOT (the robot it learns on) and
 `train(cfg: ExperimentConfig, out_dir: Path, log: CsvLog, video: Path | None = None) -> dict`.

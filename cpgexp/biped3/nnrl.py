@@ -18,9 +18,17 @@ to its decision for that walking step, held until the next heel strike (the pape
   value times softplus(GAIN_SLOPE · a)/ln 2, bounded by max_gain_factor (a = 0 gives the
   nominal gains), together with θ_d (learn_targets=true) or with θ_d held at
   fixed_targets_rad.
-Exploration adds Gaussian noise of std σ (decaying linearly) to the tanh output μ. An
-untrained actor outputs μ ≈ 0 — swing leg vertical, torso upright — which never puts the
+Exploration adds Gaussian noise of std σ to the tanh output μ (schedule: decay_fraction).
+An untrained actor outputs μ ≈ 0 — swing leg vertical, torso upright — which never puts the
 swing foot ahead, so the robot falls.
+
+Schedule (the defaults), from the mechanism that stopped learner seeds 3 and 4: an actor
+rate of 0.1 times TD errors of about 2 at falls the critic did not yet predict jumped the
+policy into a region where it always falls; there the critic predicted the fall, |δ| and
+the episode-count σ shrank, and learning froze. So: a lower actor rate (0.03), a critic
+warm-up (only the critic learns for the first episodes), σ held until a noise-free check
+episode walks every step (then decaying, and restored if walking is lost), and training
+until stable — a run of full checks — with a cap.
 
 Critic. A three-layer perceptron (tanh hidden, linear output) learns V(s) by TD(0); its TD
 error δ = r + γ V(s') − V(s) updates both nets online after every walking step. The actor
