@@ -93,11 +93,13 @@ def test_quick_training_learns_to_walk(tmp_path, seed):
 
 
 def test_training_repeats_exactly(tmp_path):
-    _quick(tmp_path, "b", "learner.episodes=5")
-    _quick(tmp_path, "c", "learner.episodes=5")
+    """25 episodes: past the 20-episode critic warm-up, so the actor's updates and the noise-free
+    checks (after episodes 5, 10, ...) are part of what must repeat."""
+    _quick(tmp_path, "b", "learner.episodes=25")
+    _quick(tmp_path, "c", "learner.episodes=25")
     for f in ("learning_curve.csv", "evaluation.csv", "poincare.csv", "trajectory.csv"):
         assert (tmp_path / "b" / f).read_bytes() == (tmp_path / "c" / f).read_bytes()
-    _quick(tmp_path, "d", "learner.episodes=5", "seed=1")
+    _quick(tmp_path, "d", "learner.episodes=25", "seed=1")
     assert (tmp_path / "b" / "learning_curve.csv").read_bytes() != \
         (tmp_path / "d" / "learning_curve.csv").read_bytes()
 
