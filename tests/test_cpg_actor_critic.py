@@ -16,6 +16,7 @@ from cpgexp.looper.cpg_actor_critic import (
     basis_functions,
     centred_moving_average,
     compatible_features,
+    curve_rises,
     episode_reaching_fraction_of_plateau,
     log_policy,
     lstd_natural_gradient,
@@ -100,10 +101,21 @@ def test_moving_averages_and_plateau_episode_from_the_raw_curve() -> None:
     np.testing.assert_allclose(trailing_mean(np.array([5, 0, 0, 0, 0, 0, 10.0])), [5, 2.5, 5 / 3, 1.25, 1, 0, 2])
     ramp = np.concatenate([np.arange(11) / 10, np.ones(40)])
     # trailing 5-mean: index 11 (0.7 .. 1) gives 0.88, index 12 (0.8, 0.9, 1, 1, 1) 0.94
-    assert episode_reaching_fraction_of_plateau(ramp) == 13
-    assert episode_reaching_fraction_of_plateau(-ramp) is None
-    step = np.concatenate([np.zeros(6), np.ones(40)])  # a jump at episode 7
+    noisy = 0.01 * np.random.default_rng(0).standard_normal(51)
+    assert episode_reaching_fraction_of_plateau(ramp + noisy) == 13
+    assert np.isnan(episode_reaching_fraction_of_plateau(-ramp))
+    step = np.concatenate([np.zeros(6), np.ones(40)]) + noisy[:46]  # a jump at episode 7
     assert episode_reaching_fraction_of_plateau(step) == 11  # 5 of 5 needed for >= 0.9
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_no_plateau_is_read_from_a_flat_curve(seed) -> None:
+    """Flat noise around a positive level: the old read-off said episode 1 (90 % of its own
+    level at once); a curve that does not rise gives NaN."""
+    flat = 0.03 + 0.005 * np.random.default_rng(seed).standard_normal(100)
+    assert not curve_rises(flat)
+    assert np.isnan(episode_reaching_fraction_of_plateau(flat))
+    assert curve_rises(flat + np.linspace(0.0, 0.02, 100))
 
 
 def test_period_follows_the_configured_oscillator_constants() -> None:
@@ -127,16 +139,18 @@ def _quick(out: Path, *overrides: str) -> dict:
         return train(cfg, out, log)
 
 
-def test_quick_training_moves_the_robot_further(tmp_path) -> None:
-    """`cpgexp train --quick robot=looper learner=cpg_actor_critic` (seed 0): the evaluation
-    distance after learning exceeds the one before. With the θ update replaced by a no-op
-    the two policies are the same and this fails."""
-    summary = _quick(tmp_path / "a")
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_quick_training_moves_the_robot_further(tmp_path, seed) -> None:
+    """`cpgexp train --quick robot=looper learner=cpg_actor_critic seed=N`: the mean
+    evaluation distance after learning exceeds the one before by at least 0.1 m (before:
+    about 0.48 m; measured after: 0.62-0.66 m). Checked by hand: with the θ update a no-op,
+    or a random direction of the same size, this fails for each of the three seeds."""
+    summary = _quick(tmp_path / "a", f"seed={seed}")
     out = tmp_path / "a"
     evaluation = pd.read_csv(out / "evaluation.csv")
     distance = evaluation.groupby("phase")["distance_m"].mean()
-    assert distance["after"] > distance["before"], distance
-    assert summary["evaluation_distance_after_m"] > summary["evaluation_distance_before_m"]
+    assert distance["after"] > distance["before"] + 0.1, distance
+    assert summary["evaluation_distance_after_m"] == pytest.approx(distance["after"])
     curve = pd.read_csv(out / "learning_curve.csv")
     assert list(curve.columns) == ["episode", "mean_reward", "distance_m"] + \
         [f"theta_{i}" for i in range(1, 7)] + ["theta_dw"]
@@ -144,6 +158,18 @@ def test_quick_training_moves_the_robot_further(tmp_path) -> None:
     params = json.loads((out / "params.json").read_text())
     assert "theta_paper_learned" not in params
     assert params["paper_reference_not_measured"]["theta_after_100_episodes"][1] == -0.0064
+
+
+def test_video_shows_the_final_evaluation_episode(tmp_path) -> None:
+    """`train --video`: one camera frame per 20 Hz control period of the last evaluation
+    episode (1 s here: 20 frames)."""
+    imageio = pytest.importorskip("imageio.v3")
+    cfg = training_config(["robot=looper", "learner=cpg_actor_critic", "learner.episodes=1",
+                           "learner.episode_s=1", "learner.evaluation_seeds=1"], quick=True)
+    with CsvLog(tmp_path) as log:
+        train(cfg, tmp_path, log, video=tmp_path / "final.gif")
+    frames = imageio.imread(tmp_path / "final.gif")
+    assert len(frames) == 20 and frames.shape[1:3] == (480, 640)
 
 
 def test_training_repeats_exactly_and_depends_on_the_seed(tmp_path) -> None:

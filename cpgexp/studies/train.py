@@ -36,6 +36,7 @@ def training_config(overrides: list[str], quick: bool = False) -> ExperimentConf
     groups, so no single schema can make it)."""
     cfg = compose(list(overrides))
     if quick:
+        learner_of(cfg)  # a learner on the wrong robot, before its quick_overrides name keys
         cfg = compose(list(getattr(cfg.learner, "quick_overrides", [])) + list(overrides))
     limit, wanted = getattr(cfg.robot, "episode_s", None), getattr(cfg.learner, "episode_s", None)
     if limit is not None and wanted is not None and wanted > limit:
@@ -68,14 +69,16 @@ def open_training(overrides: list[str], quick: bool, out: Path | None
 
 
 def run_training(cfg: ExperimentConfig, module: ModuleType, folder: Path,
-                 on_row: Callable[[str, dict], None] | None = None) -> tuple[dict[str, Any], list[Path]]:
-    """Train into folder (CSVs, summary.json) and draw its figures; on_row sees each logged row."""
+                 on_row: Callable[[str, dict], None] | None = None,
+                 video: Path | None = None) -> tuple[dict[str, Any], list[Path]]:
+    """Train into folder (CSVs, summary.json) and draw its figures; on_row sees each logged
+    row; video (checked by the caller): the final evaluation episode."""
     from cpgexp.report import draw_learner
 
     with CsvLog(folder) as log:
         if on_row is not None:
             log.listeners.append(on_row)
-        summary = module.train(cfg, folder, log)
+        summary = module.train(cfg, folder, log, video=video)
     (folder / "summary.json").write_text(json.dumps(summary, indent=2, default=float) + "\n")
     return summary, draw_learner(folder)
 
