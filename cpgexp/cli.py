@@ -185,9 +185,10 @@ def run(
     cfg = load_saved_config(config, overrides) if config is not None else load_config(overrides)
     if gui and cfg.sim.name != "pybullet":
         fail(f"--gui: sim={cfg.sim.name} has no window; valid with --gui: sim=pybullet")
+    with refusals():  # before the video checks, which build a quadruped world
+        check_trial_robot(cfg.to_dict(), "run")
     size = check_video_options(video, video_size, video_fps, cfg, video_from)  # imports last
     with refusals():
-        check_trial_robot(cfg.to_dict(), "run")
         if video is None:
             with console.status(f"trial {cfg.key()}: {cfg.feedback.name}, {cfg.scenario.name}, "
                                 f"seed {cfg.seed}, {cfg.sim.duration_s:g} s"):
@@ -207,7 +208,8 @@ def check_video_options(video: Path | None, size: str, fps: float, cfg: Experime
                         start_s: float) -> tuple[int, int]:
     """The frame size, once the file name, the fps, the start and (last: it imports) the
     [video] extra are checked."""
-    from cpgexp.quadruped.video import VideoError, check_camera, check_extra, check_video, parse_size
+    from cpgexp.quadruped.video import check_camera
+    from cpgexp.video import VideoError, check_extra, check_video, parse_size
 
     try:
         frame = parse_size(size)
@@ -233,7 +235,8 @@ def record_trial(cfg: ExperimentConfig, out: Path | None, trace: bool, gui: bool
     from rich.progress import (BarColumn, MofNCompleteColumn, Progress, TextColumn,
                                TimeElapsedColumn, TimeRemainingColumn)
 
-    from cpgexp.quadruped.video import TrialRecorder, frame_count
+    from cpgexp.quadruped.video import TrialRecorder
+    from cpgexp.video import frame_count
 
     sim = cfg.sim
     updates = sim.hold_updates + int(round(sim.duration_s * sim.control_hz))

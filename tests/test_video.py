@@ -10,7 +10,7 @@ import pytest
 from typer.testing import CliRunner
 
 from cpgexp.cli import app
-from cpgexp.quadruped.video import frame_count
+from cpgexp.video import frame_count
 
 runner = CliRunner()
 SHORT = ["--quick", "sim.duration_s=1", "sim.hold_updates=10"]  # 70 updates at 60 Hz

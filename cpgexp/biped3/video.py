@@ -2,7 +2,7 @@
 
 The analytic model has no camera, so frames are drawn (matplotlib, off-screen) from the
 episode's recorded control ticks, with the stance foot where the episode put it, so the
-video shows the robot travel; cpgexp.quadruped.video's writer encodes them (MP4 or GIF).
+video shows the robot travel; cpgexp.video's writer encodes them (MP4 or GIF).
 """
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ import numpy as np
 from cpgexp.biped3.analytic import points
 from cpgexp.biped3.world import biped_params
 from cpgexp.schema import Biped3Config
-from cpgexp.quadruped.video import open_writer
+from cpgexp.video import open_writer
 
 FPS = 30.0  # about; exactly control_hz / round(control_hz / FPS)
 SIZE_IN = (6.4, 3.2)  # inches at 100 dpi: 640 x 320 pixels

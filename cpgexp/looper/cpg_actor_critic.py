@@ -54,7 +54,7 @@ from cpgexp.cpg.two_neuron import TwoNeuronOscillators, actuator_commands, measu
 from cpgexp.learning import EVALUATION_STREAM, CsvLog, episode_streams
 from cpgexp.looper.world import LooperObs, LooperWorld
 from cpgexp.schema import PAPER_INITIAL_THETA, CpgActorCriticConfig
-from cpgexp.quadruped.video import open_writer
+from cpgexp.video import open_writer
 
 if TYPE_CHECKING:
     from cpgexp.config import ExperimentConfig

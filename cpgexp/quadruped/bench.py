@@ -106,7 +106,8 @@ def video_and_trial_s(overrides: list[str]) -> tuple[float, float]:
 
     from cpgexp.quadruped.trial import simulate
     from cpgexp.studies.grid import QUICK
-    from cpgexp.quadruped.video import TrialRecorder, VideoError, check_video
+    from cpgexp.quadruped.video import TrialRecorder
+    from cpgexp.video import VideoError, check_video
 
     cfg = compose(QUICK + overrides)
     if cfg.sim.name != "pybullet":  # only the PyBullet worlds have a camera
