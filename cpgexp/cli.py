@@ -567,7 +567,7 @@ def prc(overrides: Optional[list[str]] = OverridesArg,
     loaded leg lingers (negative) or hurries (positive). Nothing is simulated."""
     from cpgexp.cpg.so2 import so2_weights
     from cpgexp.feedback.phase_modulation import phase_response
-    from cpgexp.report import phase_response_figure
+    from cpgexp.quadruped.figures import phase_response_figure
 
     cfg = load_config(overrides)
     gain = getattr(cfg.feedback, "gain", None)

@@ -3,7 +3,7 @@
 Every learner module exposes ROBOT (the robot it learns on) and
 `train(cfg: ExperimentConfig, out_dir: Path, log: CsvLog, video: Path | None = None) -> dict`.
 It logs named values to the CsvLog it is handed (one CSV per table) and never draws:
-cpgexp.report draws every figure from those CSVs, so a figure can be redrawn without
+each system's figures module draws every figure from those CSVs, so a figure can be redrawn without
 re-training. The one exception is `video`, the final evaluation episode as a video file
 (`cpgexp train --video`), which needs the live episode.
 

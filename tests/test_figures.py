@@ -8,7 +8,11 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from cpgexp import report
+from cpgexp import plotting
+from cpgexp.paper import figures as paper_figures
+from cpgexp.quadruped import figures as quadruped_figures
+from cpgexp.schema import LEGS
+from cpgexp.studies.summary import metric_rows
 
 
 @pytest.fixture
@@ -16,7 +20,7 @@ def drawn(monkeypatch) -> list[plt.Figure]:
     """The figures the report functions draw, kept open for inspection."""
     figures: list[plt.Figure] = []
     close = plt.close
-    monkeypatch.setattr(report.plt, "close", figures.append)
+    monkeypatch.setattr(plotting.plt, "close", figures.append)
     yield figures
     for figure in figures:
         close(figure)
@@ -26,8 +30,8 @@ def situations() -> pd.DataFrame:
     rng = np.random.default_rng(0)
     rows = [{"scenario": s, "feedback": f, "status": "ok", "converged": True, "success": True,
              "convergence_time_s": rng.uniform(1, 5), "phase_deviation": rng.uniform(3, 7),
-             "cot": rng.uniform(0.5, 2), **{f"grf_{leg}": rng.uniform(4, 9) for leg in report.LEGS}}
-            for s in report.SCENARIO_ORDER for f in ("pm", "pr") for _ in range(4)]
+             "cot": rng.uniform(0.5, 2), **{f"grf_{leg}": rng.uniform(4, 9) for leg in LEGS}}
+            for s in quadruped_figures.SCENARIO_ORDER for f in ("pm", "pr") for _ in range(4)]
     return pd.DataFrame(rows)
 
 
@@ -43,8 +47,9 @@ def texts_inside(figure: plt.Figure) -> None:
 def test_comparison_box_plot_labels_every_situation_inside_the_figure(tmp_path, drawn) -> None:
     table = situations()
     table.loc[table["scenario"] == "load", "converged"] = False
-    report.comparison_figure(table, "convergence_time_s", report.axis_label("convergence_time_s"),
-                             tmp_path / "b.png")  # no box in S4: its label must still show
+    quadruped_figures.comparison_figure(
+        table, metric_rows(table, "convergence_time_s"), "convergence_time_s",
+        quadruped_figures.axis_label("convergence_time_s"), tmp_path / "b.png")  # no box in S4: its label must still show
     (figure,) = drawn
     ax = figure.axes[0]
     figure.canvas.draw()
@@ -62,7 +67,7 @@ def test_paper_sweep_names_gamma_and_explains_the_error_bars(tmp_path, drawn) ->
                           "success": [False] * 3 + [True] * 6,
                           "convergence_time_s": np.linspace(1, 9, 9)})
     spec = {"x": "feedback.gain", "title": "Fig. 4", "shade": [{"range": [0.1, 0.4], "label": "paper"}]}
-    report._paper_sweep(spec, table, tmp_path / "s.png")
+    paper_figures._paper_sweep(spec, table, tmp_path / "s.png")
     (figure,) = drawn
     ax = figure.axes[0]
     assert ax.get_xlabel() == "PM gain γ" and ax.get_ylabel() == "convergence time T [s]"

@@ -1,7 +1,7 @@
 """Neural-network actor-critic (NNRL) walking control of the 3-link biped (paper biped-3link-nnrl.md).
 
 Read top to bottom: controller (eq. 6) → the two perceptrons → one episode → train() →
-summary; the config is cpgexp.schema.NnrlConfig. Figures: cpgexp.report draws them from the
+summary; the config is cpgexp.schema.NnrlConfig. Figures: cpgexp.biped3.figures draws them from the
 CSVs this module logs.
 
 Controller (eq. 6). u = −P(θ − θ_d) − K(θ̇ − θ̇_d) with P = diag(0, p_swing, p_torso) and

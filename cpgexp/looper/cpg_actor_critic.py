@@ -35,7 +35,7 @@ Sensing. X and the reward come from the world's camera (robot.obs_noise_m,
 robot.obs_delay_steps, robot.camera_hz; see looper/world.py); the distances reported as the
 learner's measure are true ones.
 
-Seeding, logging and --quick follow cpgexp.learning; figures are drawn by cpgexp.report from
+Seeding, logging and --quick follow cpgexp.learning; figures are drawn by cpgexp.looper.figures from
 the logged CSVs.
 """
 

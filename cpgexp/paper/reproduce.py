@@ -266,7 +266,7 @@ def write_report(folder: Path, claims_file: Path | None = None) -> tuple[Path, l
     """report.md and figures/ of a reproduction folder, from its CSVs and the claims file
     (read now: editing a threshold there changes the verdicts without re-simulating)."""
     from cpgexp.paper.claims import judge_all, read_tables
-    from cpgexp.report import paper_figures
+    from cpgexp.paper.figures import paper_figures
 
     folder = Path(folder)
     meta = read_meta(folder)

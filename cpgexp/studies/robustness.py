@@ -117,7 +117,8 @@ def margins(trials: pd.DataFrame, target: str = "trot") -> pd.DataFrame:
 
 def write_robustness(folder: Path, trials: pd.DataFrame, swept: list[str]) -> list[Path]:
     """robustness.csv, margins.csv and the two figures of a robustness study folder."""
-    from cpgexp.report import folder_metrics, robustness_figures
+    from cpgexp.quadruped.figures import robustness_figures
+    from cpgexp.studies.figures import folder_metrics
 
     target = folder_metrics(folder).target_gait
     table = per_size(trials, target)

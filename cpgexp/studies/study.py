@@ -303,7 +303,7 @@ def resume_study(folder: Path, command: str | None = None,
 
 def summarise(folder: Path, swept: list[str] | None = None) -> tuple[pd.DataFrame, list[Path]]:
     """summary.csv and every figure of a study folder, from its trials.csv alone."""
-    from cpgexp.report import draw_study
+    from cpgexp.studies.figures import draw_study
 
     if swept is None:
         swept = read_study_file(folder)["swept"] if (folder / STUDY_FILE).is_file() else []

@@ -73,7 +73,7 @@ def run_training(cfg: ExperimentConfig, module: ModuleType, folder: Path,
                  video: Path | None = None) -> tuple[dict[str, Any], list[Path]]:
     """Train into folder (CSVs, summary.json) and draw its figures; on_row sees each logged
     row; video (checked by the caller): the final evaluation episode."""
-    from cpgexp.report import draw_learner
+    from cpgexp.studies.figures import draw_learner
 
     with CsvLog(folder) as log:
         if on_row is not None:
@@ -86,7 +86,7 @@ def run_training(cfg: ExperimentConfig, module: ModuleType, folder: Path,
 def report_training(folder: Path) -> list[Path] | None:
     """Redraw a train folder's figures, or a folder of train runs' seed curves and
     seeds_summary.csv; None when folder holds neither (then it is a study folder)."""
-    from cpgexp.report import draw_learner, draw_learner_seeds
+    from cpgexp.studies.figures import draw_learner, draw_learner_seeds
 
     if (folder / "learning_curve.csv").is_file():
         return draw_learner(folder)

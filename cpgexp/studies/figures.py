@@ -1,0 +1,131 @@
+"""Which figures a results folder gets: reads the folder (its CSVs and saved config) and hands
+the tables to the figure functions of the system that wrote it (quadruped/, looper/,
+biped3/figures.py), which import nothing from studies/."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+from omegaconf import OmegaConf
+
+from cpgexp.biped3 import figures as biped3_figures
+from cpgexp.config import ExperimentConfig, from_dict
+from cpgexp.looper import figures as looper_figures
+from cpgexp.plotting import seed_curves_figure
+from cpgexp.quadruped.figures import (BOX_METRICS, comparison_figure, grf_figure, sweep_figure,
+                                      trace_figure)
+from cpgexp.results import ResultsError, read_folder_file, read_trials
+from cpgexp.schema import MetricsConfig
+from cpgexp.studies.summary import metric_rows
+
+
+def _numeric(values: pd.Series) -> bool:
+    return pd.to_numeric(values, errors="coerce").notna().all()
+
+
+def folder_metrics(folder: Path) -> MetricsConfig:
+    """The metric settings a results folder was measured with (its config.yaml)."""
+    saved = folder / "config.yaml"
+    values = OmegaConf.load(saved).get("metrics", {}) if saved.is_file() else {}
+    return OmegaConf.to_object(OmegaConf.merge(OmegaConf.structured(MetricsConfig), values))
+
+
+def draw_study(folder: Path) -> list[Path]:
+    """Every figure a study folder's CSVs support, with its own metric thresholds."""
+    folder = Path(folder)
+    metrics = folder_metrics(folder)
+    figures = folder / "figures"
+    figures.mkdir(exist_ok=True)
+    summary = pd.read_csv(folder / "summary.csv")
+    trials, _ = read_trials(folder / "trials.csv")
+    meta = OmegaConf.load(folder / "study.yaml") if (folder / "study.yaml").exists() else {}
+    drawn = []
+    swept = list(meta.get("swept", []))
+    for key in swept:
+        if key in summary and _numeric(summary[key]) and summary[key].nunique() > 1:
+            others = [k for k in swept if k != key]
+            name = key.replace(".", "_")
+            drawn.append(sweep_figure(summary, key, figures / f"sweep_{name}.png",
+                                      metrics.success_tolerance_rad, others or None))
+    if {"pm", "pr"} <= set(trials["feedback"]) and trials["scenario"].nunique() > 1:
+        for metric, label in BOX_METRICS.items():
+            drawn.append(comparison_figure(trials, metric_rows(trials, metric), metric, label,
+                                           figures / f"box_{metric}.png"))
+        for mechanism in ("pm", "pr"):
+            drawn.append(grf_figure(trials, mechanism, figures / f"grf_{mechanism}.png",
+                                    metrics.last_s))
+    return drawn
+
+
+def draw_trace(trace_path: Path, path: Path, **options) -> Path:
+    """A trace file's (`run --trace`) gait diagram and phases (quadruped.figures.trace_figure),
+    with the metric settings of the folder it lies in."""
+    with np.load(trace_path) as data:
+        arrays = {name: data[name] for name in data.files}
+    return trace_figure(arrays, folder_metrics(Path(trace_path).parent), path, **options)
+
+
+def training_config(folder: Path) -> ExperimentConfig:
+    """The config a `cpgexp train` folder saved: it names the learner that wrote the CSVs."""
+    try:
+        return read_folder_file(folder, "config.yaml", "train", from_dict)
+    except ValueError as exc:  # a saved config this version no longer accepts
+        raise ResultsError(f"{folder / 'config.yaml'}: {exc}") from None
+
+
+def draw_learner(folder: Path) -> list[Path]:
+    """Every figure of one `cpgexp train` folder, from its CSVs, by the learner its config
+    names (and the biped's geometry from the same config)."""
+    folder = Path(folder)
+    cfg = training_config(folder)
+    figures = folder / "figures"
+    figures.mkdir(exist_ok=True)
+    curve = pd.read_csv(folder / "learning_curve.csv")
+    if cfg.learner.name == "nnrl":
+        return biped3_figures.training_figures(curve, pd.read_csv(folder / "trajectory.csv"),
+                                               cfg.robot, figures)
+    if cfg.learner.name == "cpg_actor_critic":
+        return looper_figures.training_figures(curve, pd.read_csv(folder / "evaluation_x1.csv"),
+                                               cfg.learner.moving_average_episodes, figures)
+    raise ResultsError(f"{folder}: learner={cfg.learner.name} draws no figures; "
+                       "valid: cpg_actor_critic, nnrl")
+
+
+def learner_seed_table(folder: Path) -> pd.DataFrame:
+    """One row per `cpgexp train` subfolder: its summary.json's scalar numbers, plus the
+    largest |θ| learned (looper)."""
+    rows = []
+    for run in sorted(p.parent for p in Path(folder).glob("*/summary.json")):
+        summary = json.loads((run / "summary.json").read_text())
+        row = {"run": run.name, **{k: v for k, v in summary.items()
+                                   if isinstance(v, (int, float, str, bool)) or v is None}}
+        if "theta_learned" in summary:
+            row["max_abs_theta"] = max(abs(t) for t in summary["theta_learned"])
+            row["theta_learned"] = " ".join(f"{t:.3g}" for t in summary["theta_learned"])
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def draw_learner_seeds(folder: Path, out: Path | None = None) -> list[Path]:
+    """Learning curves over the learner seeds of a folder of `cpgexp train` runs (one
+    subfolder each, all of one learner, as their configs say): every seed's raw curve, their
+    median, and the weight-change norms. Also writes seeds_summary.csv (learner_seed_table)
+    next to them."""
+    folder = Path(folder)
+    runs = sorted(p.parent for p in folder.glob("*/learning_curve.csv"))
+    kinds = {run.name: training_config(run).learner.name for run in runs}
+    if len(set(kinds.values())) > 1:
+        raise ResultsError(f"{folder} mixes runs of different learners ({kinds}); "
+                           "valid: a folder of runs of one learner")
+    table = learner_seed_table(folder)
+    if len(table):
+        table.to_csv(folder / "seeds_summary.csv", index=False)
+    out = Path(out) if out is not None else folder / "figures"
+    out.mkdir(parents=True, exist_ok=True)
+    curves = {run.name: pd.read_csv(run / "learning_curve.csv") for run in runs}
+    panels = (biped3_figures if next(iter(kinds.values())) == "nnrl" else looper_figures).SEED_PANELS
+    return [seed_curves_figure(curves, panels, f"{folder.name}: {len(curves)} learner seeds (raw curves)",
+                               out / f"{folder.name}_curves.png")]
