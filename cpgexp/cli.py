@@ -598,7 +598,7 @@ def bench(overrides: Optional[list[str]] = OverridesArg, out: Optional[Path] = O
                                             help="consecutive trials for the RSS growth figure")) -> None:
     """Throughput, scaling and memory of the default trial on each engine, side by side;
     writes bench.csv (metric, one column per engine, and MuJoCo over PyBullet)."""
-    from cpgexp.quadruped.bench import ENGINES, RATIO, bench_rows, run_bench, write_bench
+    from cpgexp.studies.bench import ENGINES, RATIO, bench_rows, run_bench, write_bench
 
     if trials < 1 or memory_trials < 1:
         fail(f"--trials {trials} / --memory-trials {memory_trials}: must be at least 1")

@@ -294,6 +294,13 @@ def read_trials(path: Path) -> tuple["pd.DataFrame", str | None]:
     return table, note
 
 
+def truthy(values: "pd.Series") -> "pd.Series":
+    """A boolean column read back from CSV (True, "True" or "true"): the one reading of it."""
+    if values.dtype == bool:
+        return values
+    return values.astype(str).str.strip().str.lower() == "true"
+
+
 class TrialTable:
     """trials.csv with a fixed header; each row reaches the file in one write as it is added."""
 

@@ -9,7 +9,7 @@ from typer.testing import CliRunner
 from cpgexp.cli import app
 from cpgexp.config import ConfigError, compose
 from tools.crosscheck import _worlds, mujoco_properties, pybullet_properties, step_response
-from cpgexp.engines.mujoco import MujocoQuadrupedWorld
+from cpgexp.quadruped.engines.mujoco import MujocoQuadrupedWorld
 from cpgexp.quadruped.motor_map import MotorMap
 from cpgexp.quadruped.trial import run_trial, simulate
 

@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 
 from cpgexp.config import compose
-from cpgexp.engines.pybullet import QuadrupedWorld
+from cpgexp.quadruped.engines.pybullet import QuadrupedWorld
 from cpgexp.quadruped.trial import simulate
 
 

@@ -19,14 +19,30 @@ def module_name(path: Path) -> str:
     return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
 
 
+def _runtime_nodes(tree: ast.AST):
+    """Every node of a module's code, at any depth (function-level imports included), but for
+    the bodies of `if TYPE_CHECKING:`, which name types and import nothing at run time."""
+    stack = [tree]
+    while stack:
+        node = stack.pop()
+        yield node
+        for child in ast.iter_child_nodes(node):
+            if isinstance(child, ast.If) and ast.unparse(child.test) in ("TYPE_CHECKING",
+                                                                         "typing.TYPE_CHECKING"):
+                stack.extend(child.orelse)
+            else:
+                stack.append(child)
+
+
 def import_graph() -> dict[str, set[str]]:
-    """Every module of cpgexp -> the cpgexp modules it imports, at any depth of its code."""
+    """Every module of cpgexp -> the cpgexp modules it imports at run time, at any depth of
+    its code."""
     modules = {module_name(p): p for p in PACKAGE.rglob("*.py")}
     graph: dict[str, set[str]] = {}
     for name, path in modules.items():
         package = name if path.name == "__init__.py" else name.rpartition(".")[0]
         targets: set[str] = set()
-        for node in ast.walk(ast.parse(path.read_text())):
+        for node in _runtime_nodes(ast.parse(path.read_text())):
             if isinstance(node, ast.Import):
                 targets.update(alias.name for alias in node.names)
             elif isinstance(node, ast.ImportFrom):
@@ -38,6 +54,22 @@ def import_graph() -> dict[str, set[str]]:
                 targets.update(f"{base}.{alias.name}" for alias in node.names)
         graph[name] = {t for t in targets if t in modules and t != name}
     return graph
+
+
+def part_of(module: str) -> str:
+    """The part of cpgexp a module belongs to: its subpackage (cpgexp.quadruped for
+    cpgexp.quadruped.engines.mujoco) or, for a top-level module, itself."""
+    return ".".join(module.split(".")[:2])
+
+
+def part_graph(graph: dict[str, set[str]]) -> dict[str, set[str]]:
+    """The import graph between the parts of cpgexp: a cycle here is a two-way dependency
+    between two folders (or a folder and a top-level module), even when no single module
+    closes a cycle."""
+    parts: dict[str, set[str]] = {part_of(m): set() for m in graph}
+    for module, targets in graph.items():
+        parts[part_of(module)].update(part_of(t) for t in targets if part_of(t) != part_of(module))
+    return parts
 
 
 def cycles(graph: dict[str, set[str]]) -> list[list[str]]:
@@ -80,6 +112,33 @@ def test_cpgexp_has_no_import_cycle() -> None:
     graph = import_graph()
     assert "cpgexp.schema" in graph["cpgexp.config"]  # the graph sees real imports
     assert cycles(graph) == []
+
+
+def test_the_graph_sees_function_level_imports_and_skips_type_only_ones(tmp_path) -> None:
+    code = ast.parse("from typing import TYPE_CHECKING\nif TYPE_CHECKING:\n    import a\n"
+                     "def f():\n    import b\n")
+    imported = {alias.name for n in _runtime_nodes(code) if isinstance(n, ast.Import)
+                for alias in n.names}
+    assert imported == {"b"}
+
+
+def test_the_parts_of_cpgexp_depend_one_way() -> None:
+    """No two folders (or a folder and a top-level module) import each other, at any depth."""
+    parts = part_graph(import_graph())
+    assert "cpgexp.quadruped" in parts["cpgexp.studies"]  # the graph sees real imports
+    assert cycles(parts) == []
+
+
+def test_only_engine_folders_import_a_simulator() -> None:
+    importers = set()
+    for path in PACKAGE.rglob("*.py"):
+        for node in _runtime_nodes(ast.parse(path.read_text())):
+            names = ([a.name for a in node.names] if isinstance(node, ast.Import) else
+                     [node.module or ""] if isinstance(node, ast.ImportFrom) and not node.level else [])
+            if any(n.split(".")[0] in ("pybullet", "pybullet_data", "pybullet_utils", "mujoco")
+                   for n in names):
+                importers.add(module_name(path))
+    assert importers and all(".engines." in m for m in importers), sorted(importers)
 
 
 def test_schema_is_a_leaf() -> None:

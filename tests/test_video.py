@@ -85,7 +85,7 @@ def test_a_camera_that_cannot_draw_is_refused_before_the_trial(tmp_path, monkeyp
     def no_platform(self, width, height):
         raise RuntimeError("sim=mujoco cannot render with MUJOCO_GL='osmesa' (no library)")
 
-    monkeypatch.setattr("cpgexp.engines.mujoco.MujocoQuadrupedWorld.render", no_platform)
+    monkeypatch.setattr("cpgexp.quadruped.engines.mujoco.MujocoQuadrupedWorld.render", no_platform)
     out, video = tmp_path / "never", tmp_path / "t.mp4"
     result = runner.invoke(app, ["run", "--out", str(out), "--video", str(video), *SHORT,
                                  "sim=mujoco"])

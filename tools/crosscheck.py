@@ -17,12 +17,12 @@ import numpy as np
 
 from cpgexp.config import compose
 from cpgexp.schema import LEGS
-from cpgexp.engines.pybullet import JOINTS_PER_LEG
+from cpgexp.quadruped.model import JOINTS_PER_LEG
 
 
 def _worlds(overrides: list[str] = ()) -> tuple:
-    from cpgexp.engines.mujoco import MujocoQuadrupedWorld
-    from cpgexp.engines.pybullet import QuadrupedWorld
+    from cpgexp.quadruped.engines.mujoco import MujocoQuadrupedWorld
+    from cpgexp.quadruped.engines.pybullet import QuadrupedWorld
 
     pb, mj = compose(["sim=pybullet", *overrides]), compose(["sim=mujoco", *overrides])
     return (QuadrupedWorld(pb.robot, pb.scenario, pb.sim),

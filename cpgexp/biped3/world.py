@@ -175,7 +175,7 @@ class PyBulletBiped3(Biped3Robot):
     _JOINTS = ("slide_x", "slide_z", "torso_pitch", "hip_a", "hip_b")
 
     def __init__(self, cfg: Biped3Config, render: bool = False) -> None:
-        from cpgexp.engines.pybullet import PyBulletSession, pybullet
+        from cpgexp.engines.pybullet_session import PyBulletSession, pybullet
 
         super().__init__(cfg)
         path = resolve_path(cfg.urdf)

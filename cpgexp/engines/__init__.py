@@ -1,8 +1,8 @@
-"""Physics engines behind the worlds: the only modules that import a simulator.
-
-engines/pybullet.py holds the PyBullet session every PyBullet world uses and the quadruped's
-PyBullet world; this package itself imports no engine, so a config can be composed (and a
-MuJoCo run started) without PyBullet being loaded.
+"""Simulator sessions shared by every system: pybullet_session.py opens and closes a PyBullet
+client for any world, and this package picks MuJoCo's headless OpenGL platform. A system's
+worlds on each engine live with the system (quadruped/engines/); only modules of an engines/
+folder import a simulator. This package itself imports no engine, so a config can be
+composed (and a MuJoCo run started) without PyBullet being loaded.
 """
 
 from __future__ import annotations

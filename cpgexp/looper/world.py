@@ -27,7 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
-from cpgexp.engines.pybullet import PyBulletSession, pybullet
+from cpgexp.engines.pybullet_session import PyBulletSession, pybullet
 from cpgexp.resources import urdf_dir
 from cpgexp.schema import LooperConfig
 from cpgexp.world import GRAVITY

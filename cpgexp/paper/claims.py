@@ -40,7 +40,7 @@ from omegaconf import OmegaConf
 
 from cpgexp.paper import claim_stats
 from cpgexp.paper.claim_stats import Test
-from cpgexp.results import TEXT_COLUMNS
+from cpgexp.results import TEXT_COLUMNS, truthy
 from cpgexp.schema import ConfigError
 
 TESTS = ("compare", "value", "rate", "extreme", "correlation")
@@ -226,13 +226,6 @@ def _check_claim(c: Claim, where: str, tables: dict) -> None:
 
 
 # --------------------------------------------------------------------------- tables
-def truthy(values: pd.Series) -> pd.Series:
-    """A boolean column read back from CSV (True, "True" or "true"): the one reading of it."""
-    if values.dtype == bool:
-        return values
-    return values.astype(str).str.strip().str.lower() == "true"
-
-
 def read_tables(folder: Path, spec: dict) -> dict[str, pd.DataFrame]:
     """Each named table of a run folder: a CSV, or every file a glob finds concatenated (a
     `run` column names the folder it came from; a JSON file becomes one flattened row).

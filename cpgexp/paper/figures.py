@@ -7,7 +7,8 @@ from pathlib import Path
 
 import pandas as pd
 
-from cpgexp.paper.claims import select, truthy
+from cpgexp.paper.claims import select
+from cpgexp.results import truthy
 from cpgexp.plotting import MEAN_STYLE, MEDIAN_STYLE, box_legend, plt, save
 from cpgexp.quadruped.figures import MECHANISMS, axis_label, group_label
 

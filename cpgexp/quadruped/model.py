@@ -32,7 +32,7 @@ class Ground:
 
 
 class QuadrupedEngine(Protocol):
-    """What an engine's quadruped world offers (engines.pybullet.QuadrupedWorld and its
+    """What an engine's quadruped world offers (quadruped.engines.pybullet.QuadrupedWorld and its
     MuJoCo twin); quadruped.world.Quadruped builds the episode protocol from these."""
 
     robot_mass: float

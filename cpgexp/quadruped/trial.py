@@ -8,12 +8,11 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass
-from typing import Callable
+from typing import TYPE_CHECKING, Callable
 
 import numpy as np
 
 from cpgexp import __version__
-from cpgexp.config import ExperimentConfig
 from cpgexp.cpg.hopf import HopfOscillators, cycle_start
 from cpgexp.cpg.so2 import SO2Oscillators, limit_cycle_state, so2_weights
 from cpgexp.feedback import Feedback, NoFeedback
@@ -30,6 +29,9 @@ from cpgexp.quadruped.variation import LinkAsynchrony, stream
 from cpgexp.quadruped.world import Quadruped
 from cpgexp.schema import LEGS
 from cpgexp.world import GRAVITY
+
+if TYPE_CHECKING:  # the experiment config names the type; config itself reads this package
+    from cpgexp.config import ExperimentConfig
 
 
 @dataclass

@@ -11,15 +11,17 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import Any, Callable
+from typing import TYPE_CHECKING, Any, Callable
 
 import numpy as np
 
-from cpgexp.config import ExperimentConfig
 from cpgexp.quadruped.metrics import phase_differences
 from cpgexp.quadruped.world import Quadruped
 from cpgexp.schema import LEGS
 from cpgexp.video import VideoError, open_writer
+
+if TYPE_CHECKING:  # the experiment config names the type; config itself reads this package
+    from cpgexp.config import ExperimentConfig
 
 STRIP_S = 3.0  # seconds of gait diagram in the strip
 STANCE_LOAD = 0.1  # a leg is in stance when its foot force exceeds this share of m·g

@@ -4,14 +4,15 @@ The paper's protocol belongs to the world, not to the controller: reset(seed) ho
 in the air, high enough that no foot touches the ground anywhere in the gait cycle, with the
 joints at the start pose; step(action) commands hip2/knee targets (2, 4) for one control
 update, and the update after `sim.hold_updates` of them releases the body onto the ground.
-The engine (sim.name) only has to offer the primitives of engines.pybullet.QuadrupedWorld.
+The engine (sim.name) only has to offer the primitives of quadruped.engines.pybullet.QuadrupedWorld.
 """
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
-from cpgexp.config import ExperimentConfig
 from cpgexp.quadruped.model import Ground, Observation, QuadrupedEngine
 from cpgexp.quadruped.motor_map import MotorMap
 from cpgexp.quadruped.perturbations import event_update, push_forces, timed_payload
@@ -20,6 +21,9 @@ from cpgexp.quadruped.variation import FootContacts, foot_contacts, release_pose
 from cpgexp.schema import (LEGS, PerturbationConfig, QuadrupedConfig, ScenarioConfig, SimConfig,
                            TerrainConfig)
 
+if TYPE_CHECKING:  # the experiment config names the type; config itself reads this package
+    from cpgexp.config import ExperimentConfig
+
 CYCLE_SAMPLES = 24  # poses along the gait cycle whose lowest foot sets the drop height
 CYCLE_AMPLITUDE = 0.9  # of the unit CPG circle: a little beyond the SO(2) limit cycle (0.88)
 
@@ -27,11 +31,11 @@ CYCLE_AMPLITUDE = 0.9  # of the unit CPG circle: a little beyond the SO(2) limit
 def engine_class(engine: str) -> type:
     """The quadruped world class of a physics engine (`sim.name`); only that one is imported."""
     if engine == "pybullet":
-        from cpgexp.engines.pybullet import QuadrupedWorld
+        from cpgexp.quadruped.engines.pybullet import QuadrupedWorld
 
         return QuadrupedWorld
     if engine == "mujoco":
-        from cpgexp.engines.mujoco import MujocoQuadrupedWorld
+        from cpgexp.quadruped.engines.mujoco import MujocoQuadrupedWorld
 
         return MujocoQuadrupedWorld
     raise ValueError(f"sim={engine!r} has no quadruped engine; valid: pybullet, mujoco")

@@ -17,7 +17,7 @@ import numpy as np
 import pandas as pd
 
 from cpgexp.config import ConfigError
-from cpgexp.paper.claims import truthy
+from cpgexp.results import truthy
 
 MECHANISMS = "feedback=none,pm,pr,tegotae"
 # the swept key and its sizes per perturbation (or terrain) option

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pandas as pd
 
-from cpgexp.paper.claims import truthy as _truthy  # the one reading of a CSV boolean
+from cpgexp.results import truthy as _truthy  # the one reading of a CSV boolean
 
 
 def _stats(values: pd.Series, prefix: str) -> dict:

@@ -51,7 +51,7 @@ def raw_steps_per_s(cfg: ExperimentConfig, steps: int = 2400) -> float:
         world.release()
         world.step(pose)  # motors set once; from here on only the engine runs
         if cfg.sim.name == "mujoco":
-            from cpgexp.engines.mujoco import step_physics
+            from cpgexp.quadruped.engines.mujoco import step_physics
 
             began = time.perf_counter()
             step_physics(world, steps)

@@ -39,6 +39,7 @@ import math
 import os
 from xml.etree import ElementTree
 
+import cpgexp.engines  # noqa: F401  (chooses MUJOCO_GL before mujoco is imported)
 import mujoco
 import numpy as np
 
@@ -257,7 +258,7 @@ def rpy_from_quat(wxyz: np.ndarray) -> np.ndarray:
 
 
 class MujocoQuadrupedWorld:
-    """The QuadrupedWorld contract (cpgexp.engines.pybullet) on MuJoCo."""
+    """The QuadrupedWorld contract (cpgexp.quadruped.engines.pybullet) on MuJoCo."""
 
     def __init__(self, robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig,
                  gui: bool = False, render: bool = False, ground: Ground | None = None,

@@ -1,11 +1,9 @@
-"""PyBullet: the session every PyBullet world opens, and the quadruped's PyBullet world.
-
-PyBulletSession is the one place a PyBullet client is created (with the engine's startup
-chatter silenced) and closed; the looper and biped worlds use it too.
+"""The quadruped's PyBullet world.
 
 QuadrupedWorld is the engine side of the quadruped (cpgexp.quadruped.world.Quadruped puts the
 World contract over it): hold_in_air, release, set_joint_positions, step, foot_depth, close,
-robot_mass and total_mass, the interface a MuJoCo quadruped world offers as well.
+robot_mass and total_mass, the interface the MuJoCo quadruped world offers as well. Its
+client is a cpgexp.engines.pybullet_session.PyBulletSession, as every PyBullet world's.
 
 One control update = `physics_substeps` physics steps. Per update the world returns what a
 real robot's sensors would give: the GRF of each foot (normal contact force with the
@@ -20,65 +18,15 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pybullet_data
 
-from cpgexp.engines import silenced_stdio
+from cpgexp.engines.pybullet_session import PyBulletSession, pybullet
 from cpgexp.quadruped.model import JOINTS_PER_LEG, Ground, Observation
 from cpgexp.quadruped.scenarios import LOCKED_JOINT_TORQUE_NM, Payload, locked_joints, payload
 from cpgexp.quadruped.variation import FootContacts
 from cpgexp.resources import resolve_path
 from cpgexp.schema import LEGS, QuadrupedConfig, ScenarioConfig, SimConfig
 from cpgexp.world import GRAVITY
-
-with silenced_stdio():  # pybullet prints its build time on import
-    import pybullet
-    import pybullet_data
-    from pybullet_utils.bullet_client import BulletClient
-
-
-class PyBulletSession:
-    """One PyBullet physics client of its own per world (DIRECT, or GUI to watch), so worlds
-    in one process never share state; close() disconnects it and is safe to call twice.
-
-    render=True prepares camera images (render()): the EGL plugin is loaded where it loads,
-    before any body exists (it only draws bodies created after it), else the TinyRenderer."""
-
-    def __init__(self, gui: bool = False, render: bool = False) -> None:
-        with silenced_stdio():
-            self.client: BulletClient | None = BulletClient(
-                connection_mode=pybullet.GUI if gui else pybullet.DIRECT)
-        self.renderer = pybullet.ER_TINY_RENDERER
-        if render and not gui:
-            self.renderer = self._egl_renderer()
-
-    def _egl_renderer(self) -> int:
-        """ER_BULLET_HARDWARE_OPENGL through the EGL plugin, or the TinyRenderer without it."""
-        import importlib.util
-
-        spec = importlib.util.find_spec("eglRenderer")
-        if spec is None or spec.origin is None:
-            return pybullet.ER_TINY_RENDERER
-        with silenced_stdio():
-            plugin = self.client.loadPlugin(spec.origin, "_eglRendererPlugin")
-        return pybullet.ER_BULLET_HARDWARE_OPENGL if plugin >= 0 else pybullet.ER_TINY_RENDERER
-
-    def render(self, target: np.ndarray, width: int, height: int, distance: float,
-               yaw_deg: float, pitch_deg: float) -> np.ndarray:
-        """An RGB image (height, width, 3) uint8 from a camera aimed at `target` (m)."""
-        c = self.client
-        view = c.computeViewMatrixFromYawPitchRoll([float(v) for v in target], distance,
-                                                   yaw_deg, pitch_deg, 0.0, 2)
-        projection = c.computeProjectionMatrixFOV(45.0, width / height, 0.01, 50.0)
-        with silenced_stdio():  # the EGL plugin reports its driver on the first image
-            image = c.getCameraImage(width, height, view, projection, renderer=self.renderer,
-                                     flags=pybullet.ER_NO_SEGMENTATION_MASK)[2]
-        return np.asarray(image, dtype=np.uint8).reshape(height, width, 4)[:, :, :3]
-
-    def close(self) -> None:
-        if self.client is not None:
-            with silenced_stdio():  # and the EGL plugin its teardown
-                self.client.disconnect()
-            self.client = None
-
 
 class QuadrupedWorld:
     def __init__(self, robot: QuadrupedConfig, scenario: ScenarioConfig, sim: SimConfig,
