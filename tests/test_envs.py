@@ -11,7 +11,6 @@ from gymnasium.utils.env_checker import check_env
 
 from cpgexp.config import ConfigError, compose
 from cpgexp.envs import ENVS
-from cpgexp.envs.quadruped import HIP2_LIMIT, KNEE_LIMIT
 from cpgexp.quadruped.trial import simulate
 
 SHORT = {  # a short hold keeps the quadruped's resets cheap
@@ -160,10 +159,9 @@ def episode_return(env_id: str, engine: str, action) -> tuple[float, dict]:
 def test_the_papers_gait_scores_above_standing_still(engine: str) -> None:
     """Fixed before the runs: zero action (the paper's PM gait) must return more than holding
     the standing pose in QuadrupedJoints-v0 (same reward), on both engines."""
-    limits = np.repeat([[HIP2_LIMIT], [KNEE_LIMIT]], 4, axis=1)
     walking, _ = episode_return("cpgexp/QuadrupedCPG-v0", engine, lambda e: np.zeros(8, np.float32))
     standing, info = episode_return("cpgexp/QuadrupedJoints-v0", engine,
-                                    lambda e: (e._world.locked_pose / limits).ravel())
+                                    lambda e: (e._world.locked_pose / e._limits).ravel())
     # the standing robot stood: within a tenth of its 0.3 m body (the seeded release tilt,
     # sim.release_tilt_deg, shifts the landing by about a centimetre)
     assert abs(info["x_m"]) < 0.03

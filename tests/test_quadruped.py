@@ -3,6 +3,8 @@ import pytest
 
 from cpgexp.config import compose
 from cpgexp.quadruped.engines.pybullet import QuadrupedWorld
+from cpgexp.quadruped.model import JOINTS_PER_LEG, joint_limits
+from cpgexp.resources import resolve_path
 from cpgexp.quadruped.trial import simulate
 
 
@@ -13,6 +15,11 @@ def test_urdf_mass_and_servo_limits():
         assert world.robot_mass == pytest.approx(2.5, abs=0.05)
         info = world.client.getJointInfo(world.body, int(world.joints[0, 1]))
         assert info[10] == pytest.approx(4.1) and info[11] == pytest.approx(4.8)
+        limits = joint_limits(resolve_path(cfg.robot.urdf))  # read from the file, as PyBullet reads it
+        for i in range(len(JOINTS_PER_LEG)):
+            for k in range(world.joints.shape[0]):
+                low, high = world.client.getJointInfo(world.body, int(world.joints[k, i]))[8:10]
+                assert (low, high) == pytest.approx((-limits[i, k], limits[i, k]))
     finally:
         world.close()
 

@@ -24,17 +24,17 @@ import numpy as np
 
 from cpgexp.envs import CpgexpEnv, box
 from cpgexp.quadruped.metrics import mechanical_power
-from cpgexp.quadruped.model import Observation
+from cpgexp.quadruped.model import Observation, joint_limits
 from cpgexp.quadruped.sensors import GrfSensor
 from cpgexp.quadruped.trial import QuadrupedTrial, is_fallen
 from cpgexp.quadruped.world import Quadruped
+from cpgexp.resources import resolve_path
 from cpgexp.schema import LEGS
 from cpgexp.world import GRAVITY
 
 MODULATION_SCALE = 0.5  # f(n) of a unit action of QuadrupedCPG-v0: PM's term at γ ≈ 1
 GRF_BOUND = 5.0  # sensed GRF per leg, in body weights
 JOINT_RATE_BOUND = 50.0  # rad/s, well above the servo's no-load speed
-HIP2_LIMIT, KNEE_LIMIT = 1.57, 2.4  # rad, the URDF's joint limits
 ENERGY_WEIGHT = 0.25  # w of the reward: walking beats standing for any COT < 1/w
 
 
@@ -53,10 +53,11 @@ class _QuadrupedEnv(CpgexpEnv):
         self._set_rate(1.0 / sim.control_hz, round(sim.duration_s * sim.control_hz))
         self._world: Quadruped | None = None
         self._steps = 0
+        self._joint_limits = joint_limits(resolve_path(self.cfg.robot.urdf))  # (3, legs)
 
     def _joint_bounds(self) -> tuple[list[float], list[float]]:
         """Bounds of (GRF/mg (4), joint angles (12), joint rates (12), roll/pitch/yaw (3))."""
-        angle = [0.6, HIP2_LIMIT, KNEE_LIMIT] * len(LEGS)
+        angle = self._joint_limits.T.ravel().tolist()  # leg-major hip1, hip2, knee
         high = [GRF_BOUND] * 4 + [a + 0.2 for a in angle] + [JOINT_RATE_BOUND] * 12 + [math.pi] * 3
         low = [0.0] * 4 + [-h for h in high[4:]]
         return low, high
@@ -140,7 +141,7 @@ class QuadrupedCPGEnv(_QuadrupedEnv):
 
 class QuadrupedJointsEnv(_QuadrupedEnv):
     """The robot without CPGs: action (8,) in [-1, 1] is the hip2 targets of RF, RH, LF, LH,
-    then their knee targets, as fractions of the URDF's joint limits (±1.57 rad, ±2.4 rad);
+    then their knee targets, as fractions of the URDF's joint limits (±1.57 rad, ±2.4 rad for the shipped model);
     S3's locked joints keep theirs.
 
     Observation (31,): sensed GRF per leg over m·g, joint angles and rates (12 + 12,
@@ -153,7 +154,7 @@ class QuadrupedJointsEnv(_QuadrupedEnv):
                  render_mode: str | None = None, width: int = 640, height: int = 480,
                  energy_weight: float = ENERGY_WEIGHT) -> None:
         super().__init__(overrides, render_mode, width, height, energy_weight)
-        self._limits = np.repeat([[HIP2_LIMIT], [KNEE_LIMIT]], len(LEGS), axis=1)
+        self._limits = self._joint_limits[1:]  # hip2, knee
         self.action_space = box(np.full(8, -1.0), np.full(8, 1.0))
         self.observation_space = box(*self._joint_bounds())
 

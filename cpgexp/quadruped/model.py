@@ -3,11 +3,33 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Protocol
+from xml.etree import ElementTree
 
 import numpy as np
 
+from cpgexp.schema import LEGS
+
 JOINTS_PER_LEG = ("hip1", "hip2", "knee")  # URDF joints are named <leg>_<joint>, legs in LEGS
+
+
+def joint_limits(urdf: Path) -> np.ndarray:
+    """The URDF's joint limits (len(JOINTS_PER_LEG), len(LEGS)) in rad, read from the file,
+    so the environments scale actions and bound observations by the model they load. The
+    joints are symmetric (lower = -upper); a URDF whose are not is refused."""
+    limits = {joint.get("name"): joint.find("limit")
+              for joint in ElementTree.parse(urdf).getroot().iter("joint")}
+    upper = np.empty((len(JOINTS_PER_LEG), len(LEGS)))
+    for i, joint in enumerate(JOINTS_PER_LEG):
+        for k, leg in enumerate(LEGS):
+            limit = limits[f"{leg}_{joint}"]
+            low, high = float(limit.get("lower")), float(limit.get("upper"))
+            if low != -high:
+                raise ValueError(f"{urdf}: joint {leg}_{joint} has limits [{low}, {high}]; "
+                                 "valid: symmetric limits [-u, u]")
+            upper[i, k] = high
+    return upper
 
 
 @dataclass
