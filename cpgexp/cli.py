@@ -185,9 +185,10 @@ def run(
     cfg = load_saved_config(config, overrides) if config is not None else load_config(overrides)
     if gui and cfg.sim.name != "pybullet":
         fail(f"--gui: sim={cfg.sim.name} has no window; valid with --gui: sim=pybullet")
-    size = check_video_options(video, video_size, video_fps, cfg, video_from)  # imports last
     with refusals():
         check_trial_robot(cfg.to_dict(), "run")
+    size = check_video_options(video, video_size, video_fps, cfg, video_from)  # imports last
+    with refusals():
         if video is None:
             with console.status(f"trial {cfg.key()}: {cfg.feedback.name}, {cfg.scenario.name}, "
                                 f"seed {cfg.seed}, {cfg.sim.duration_s:g} s"):
@@ -223,6 +224,18 @@ def check_video_options(video: Path | None, size: str, fps: float, cfg: Experime
     except VideoError as exc:
         fail(str(exc))
     return frame
+
+
+def check_training_video(video: Path) -> None:
+    """`train --video`: the file name, then (it imports) the [video] extra; the learners
+    record at their own rates, so there is no size, fps or start to check."""
+    from cpgexp.video import VideoError, check_extra, check_video
+
+    try:
+        check_video(video, 30.0)
+        check_extra(video)
+    except VideoError as exc:
+        fail(str(exc))
 
 
 def record_trial(cfg: ExperimentConfig, out: Path | None, trace: bool, gui: bool, video: Path,
@@ -636,7 +649,8 @@ def train(overrides: Optional[list[str]] = OverridesArg, out: Optional[Path] = O
     """Learning: `robot=looper learner=cpg_actor_critic` or `robot=biped3 learner=nnrl`."""
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
-    check_video_options(video, "640x480", 30.0)
+    if video is not None:
+        check_training_video(video)
     with refusals():
         cfg, module, folder = open_training(list(overrides or []), quick, out)
     progress = Progress(TextColumn(f"[bold]{cfg.learner.name}"), BarColumn(), MofNCompleteColumn(),

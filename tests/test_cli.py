@@ -216,6 +216,10 @@ def test_video_checks_come_before_the_video_extra_is_imported(monkeypatch, tmp_p
                                 "--video-from", "99"]), "--video-from 99")
     refused(runner.invoke(app, ["run", "--out", str(out), "--video", "t.mp4", "seed=-1"]), "seed=-1")
     refused(runner.invoke(app, ["run", "--out", str(out), "--video", "t.mp4"]), "cpgexp[video]")
+    for robot, learner in (("biped3", "nnrl"), ("looper", "cpg_actor_critic")):
+        args = ["train", "--quick", "--out", str(out), f"robot={robot}", f"learner={learner}"]
+        refused(runner.invoke(app, [*args, "--video", "t.avi"]), "unknown format")
+        refused(runner.invoke(app, [*args, "--video", "t.mp4"]), "cpgexp[video]")
     assert not out.exists()
 
 
