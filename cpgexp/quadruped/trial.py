@@ -48,12 +48,13 @@ class Trace:
         np.savez_compressed(path, legs=np.array(LEGS), **self.__dict__)
 
 
-def make_feedback(cfg: ExperimentConfig, body_weight_n: float) -> Feedback:
+def make_feedback(cfg: ExperimentConfig, body_weight_n: float, legs: int = len(LEGS)) -> Feedback:
+    """The configured feedback law for `legs` oscillators (a batch of B trials has 4B)."""
     fb = cfg.feedback
     if fb.name == "pm":
         return PhaseModulation(fb.gain, body_weight_n)
     if fb.name == "pr":
-        return PhaseReset(fb.threshold, body_weight_n, len(LEGS))
+        return PhaseReset(fb.threshold, body_weight_n, legs)
     if fb.name == "tegotae":
         return Tegotae(fb.sigma, body_weight_n, cfg.sim.control_hz,
                        np.radians(cfg.robot.stance_phase_deg))
@@ -265,15 +266,28 @@ def run_trial(cfg: ExperimentConfig, study: str = "run", gui: bool = False,
               ) -> tuple[dict, Trace | None]:
     """One complete row of trials.csv; a trial that raises becomes an 'error' row."""
     began = time.perf_counter()
-    row = {"study": study, "trial_key": cfg.key(), "seed": cfg.seed, "robot": cfg.robot.name,
-           "cpg": cfg.cpg.name, "feedback": cfg.feedback.name,
-           "feedback_param": feedback_param(cfg), "scenario": cfg.scenario.name}
+    row = row_head(cfg, study)
     trace = None
     try:
         trace, facts = simulate(cfg, gui=gui, on_update=on_update)
         row.update(evaluate(cfg, trace, facts))
     except Exception as exc:  # a crashing trial is a row, and the study goes on
-        row.update({"status": "error", "error": f"{type(exc).__name__}: {exc}"})
-    row.update({"wall_s": round(time.perf_counter() - began, 3), "version": __version__,
-                "commit": commit})
+        row.update(error_columns(exc))
+    row.update(row_tail(time.perf_counter() - began, commit))
     return row, trace
+
+
+def row_head(cfg: ExperimentConfig, study: str) -> dict:
+    """The columns that name a trial, before its metrics."""
+    return {"study": study, "trial_key": cfg.key(), "seed": cfg.seed, "robot": cfg.robot.name,
+            "cpg": cfg.cpg.name, "feedback": cfg.feedback.name,
+            "feedback_param": feedback_param(cfg), "scenario": cfg.scenario.name}
+
+
+def error_columns(exc: Exception) -> dict:
+    return {"status": "error", "error": f"{type(exc).__name__}: {exc}"}
+
+
+def row_tail(wall_s: float, commit: str) -> dict:
+    """The columns that describe the run, after the metrics."""
+    return {"wall_s": round(wall_s, 3), "version": __version__, "commit": commit}

@@ -110,6 +110,12 @@ class Quadruped:
 
     def step(self, hip2_knee: np.ndarray) -> Observation:
         """One control update with these joint targets (S3's locked joints keep theirs)."""
+        self.begin_update()
+        return self.engine.step(hip2_knee, self.locked_pose)
+
+    def begin_update(self) -> None:
+        """The protocol's part of an update (release, timed events, pushes) before the engine
+        steps: a batch of worlds (quadruped.batch) runs it per world, then steps all engines."""
         if self._updates is None:
             raise RuntimeError("Quadruped.step before reset")
         if self._updates == self.sim.hold_updates:
@@ -123,7 +129,6 @@ class Quadruped:
         if self.perturbation.name == "push" and 0 <= after < len(self._pushes):
             self.engine.set_push(self._pushes[after])
         self._updates += 1
-        return self.engine.step(hip2_knee, self.locked_pose)
 
     def render(self, width: int, height: int) -> np.ndarray:
         """An RGB image (height, width, 3) of the robot from a camera following its body."""

@@ -1,0 +1,168 @@
+"""B quadruped trials in one process, in lock step: the studies' default on MuJoCo.
+
+Why: a MuJoCo trial spends about as long in the Python of its controller as in mj_step.
+Stepping B trials together runs the CPGs, feedback, motor map and sensing once per update
+for all of them, as (2, 4B) arrays whose column 4b + k is leg k of trial b (the oscillator
+and feedback classes are vectorised over columns already), and leaves per trial only the
+engine calls (engines.mujoco_batch).
+
+The trials of one batch share everything but the seed (batch_groups), so they share the
+CPG weights, the feedback law, the motor map and the robot's weight. Each trial is built
+by QuadrupedTrial, so its seeded draws (CPG start, release height, pushes, S2 noise) come
+from its own generator in the same order as alone, and its row is the row of run_trial:
+the same seed gives the same row with a batch of 1 and of 16.
+"""
+
+from __future__ import annotations
+
+import copy
+import json
+import time
+from typing import Sequence
+
+import numpy as np
+
+from cpgexp.config import ExperimentConfig
+from cpgexp.engines.mujoco import rpy_from_quat
+from cpgexp.engines.mujoco_batch import MujocoBatch
+from cpgexp.quadruped.trial import (QuadrupedTrial, Trace, error_columns, evaluate,
+                                    make_feedback, row_head, row_tail, run_trial)
+from cpgexp.schema import LEGS
+
+DEFAULT_BATCH = 16
+
+
+def batchable(cfg: ExperimentConfig) -> bool:
+    """Only MuJoCo worlds are batched (a PyBullet client per trial gains nothing)."""
+    return cfg.sim.name == "mujoco"
+
+
+def batch_groups(configs: Sequence[ExperimentConfig], size: int = DEFAULT_BATCH) -> list[list[int]]:
+    """Indices of `configs` in batches of at most `size` that differ only in their seed, in
+    the order they first appear; an unbatchable config is a batch of its own."""
+    groups: dict[str, list[int]] = {}
+    for i, cfg in enumerate(configs):
+        if not batchable(cfg):
+            groups[f"single {i}"] = [i]
+            continue
+        config = cfg.to_dict()
+        config.pop("seed")
+        groups.setdefault(json.dumps(config, sort_keys=True, default=str), []).append(i)
+    return [members[i:i + size] for members in groups.values()
+            for i in range(0, len(members), size)]
+
+
+class _Controller:
+    """The B trials' CPGs, feedback, S2 noise, sensor faults and GRF filter as one."""
+
+    def __init__(self, cfg: ExperimentConfig, trials: list[QuadrupedTrial]) -> None:
+        first = trials[0]
+        if any(t.body_weight_n != first.body_weight_n for t in trials):
+            raise ValueError("a batch needs one robot weight (same config but seed)")
+        self.cpg = copy.copy(first.cpg)  # the shared constants, with every trial's state
+        self.cpg.outputs = np.hstack([t.cpg.outputs for t in trials])
+        self.cpg.activations = np.hstack([t.cpg.activations for t in trials])
+        self.feedback = make_feedback(cfg, first.body_weight_n, len(LEGS) * len(trials))
+        self.gain = np.tile(first.motor_map.gain, len(trials))
+        self.offset = np.tile(first.motor_map.offset, len(trials))
+        self.noisy = any(t.sensor.noise_std_n > 0 for t in trials)
+        self.sensors = [t.sensor for t in trials]
+        self.faults = [t.fault for t in trials] if any(t.fault.active for t in trials) else []
+        self.filter_weight = first.sensor.filter_weight
+        self.filtered: np.ndarray | None = None
+
+    def motor_targets(self) -> np.ndarray:
+        return self.gain * self.cpg.outputs + self.offset
+
+    def sense(self, grf: np.ndarray) -> np.ndarray:
+        """GrfSensor(SensorFault(grf)) of every trial; grf (B, 4) -> sensed (4B,)."""
+        if self.faults:
+            grf = np.array([fault(g) for fault, g in zip(self.faults, grf)])
+        if self.noisy:
+            grf = np.array([g + s.rng.normal(0.0, s.noise_std_n, g.shape) if s.noise_std_n > 0 else g
+                            for s, g in zip(self.sensors, grf)])
+        sensed = grf.reshape(-1)
+        if self.filtered is None:
+            self.filtered = sensed.copy()
+        else:
+            w = self.filter_weight
+            self.filtered = w * sensed + (1 - w) * self.filtered
+        return self.filtered
+
+    def step(self, sensed: np.ndarray) -> None:
+        self.cpg.step(self.feedback(sensed, self.cpg))
+
+
+def simulate_batch(cfgs: list[ExperimentConfig]) -> list[tuple[Trace, dict]]:
+    """Run B trials that differ only in their seed; their traces and facts, as simulate()."""
+    trials: list[QuadrupedTrial] = []
+    try:
+        for cfg in cfgs:
+            trials.append(QuadrupedTrial(cfg))
+        return _run(cfgs[0], trials)
+    finally:
+        for trial in trials:
+            trial.close()
+
+
+def _run(cfg: ExperimentConfig, trials: list[QuadrupedTrial]) -> list[tuple[Trace, dict]]:
+    sim, count = cfg.sim, len(trials)
+    quads = [t.world for t in trials]
+    engine = MujocoBatch([q.engine for q in quads])
+    engine.read_state()
+    control = _Controller(cfg, trials)
+    locked_pose = quads[0].locked_pose
+    hold = sim.hold_updates
+    total = hold + int(round(sim.duration_s * sim.control_hz))
+    legs = len(LEGS)
+    outputs = np.empty((total, 2, legs * count))
+    sensed = np.empty((total, legs * count))
+    force = np.empty((total, count, legs))
+    torque = np.empty((total, count, 3 * legs))
+    qvel = np.empty((total, count, engine.qvel.shape[1]))
+    qpos = np.empty((total, count, engine.qpos.shape[1]))
+    for n in range(total):
+        outputs[n] = control.cpg.outputs
+        for quad in quads:
+            quad.begin_update()
+        engine.step(control.motor_targets(), locked_pose)
+        sensed[n] = grf = control.sense(engine.grf)
+        control.step(grf)
+        force[n], torque[n], qvel[n], qpos[n] = engine.grf, engine.joint_torque, engine.qvel, engine.qpos
+    results = []
+    for b, quad in enumerate(quads):
+        legs_of_b = slice(legs * b, legs * (b + 1))
+        trace = Trace(sim.control_hz, hold, np.ascontiguousarray(outputs[:, :, legs_of_b]),
+                      np.ascontiguousarray(sensed[:, legs_of_b]), np.ascontiguousarray(force[:, b]),
+                      np.ascontiguousarray(torque[:, b]),
+                      np.ascontiguousarray(qvel[:, b, engine.dof_index]),
+                      np.ascontiguousarray(qpos[:, b, 0:3]),
+                      np.array([rpy_from_quat(q) for q in qpos[:, b, 3:7]]).reshape(total, 3))
+        results.append((trace, {"robot_mass": quad.robot_mass, "total_mass": quad.total_mass,
+                                "standing_height": quad.standing_height}))
+    return results
+
+
+def run_batch(cfgs: list[ExperimentConfig], study: str = "run", commit: str = "") -> list[dict]:
+    """The rows of run_trial for trials that differ only in their seed, stepped together. If
+    the batch fails as a whole, each trial runs alone, so a failing trial is an error row of
+    its own and the others are unaffected."""
+    if len(cfgs) == 1 and not batchable(cfgs[0]):
+        return [run_trial(cfgs[0], study, commit=commit)[0]]
+    began = time.perf_counter()
+    try:
+        results = simulate_batch(cfgs)
+    except Exception:
+        return [run_trial(cfg, study, commit=commit)[0] for cfg in cfgs]
+    rows = []
+    for cfg, (trace, facts) in zip(cfgs, results):
+        row = row_head(cfg, study)
+        try:
+            row.update(evaluate(cfg, trace, facts))
+        except Exception as exc:  # a trial whose metrics fail is a row, the batch goes on
+            row.update(error_columns(exc))
+        rows.append(row)
+    wall = (time.perf_counter() - began) / len(cfgs)
+    for row in rows:
+        row.update(row_tail(wall, commit))
+    return rows
