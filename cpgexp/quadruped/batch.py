@@ -42,14 +42,20 @@ def batch_groups(configs: Sequence[ExperimentConfig], size: int = DEFAULT_BATCH)
     the order they first appear; an unbatchable config is a batch of its own."""
     groups: dict[str, list[int]] = {}
     for i, cfg in enumerate(configs):
-        if not batchable(cfg):
-            groups[f"single {i}"] = [i]
-            continue
-        config = cfg.to_dict()
-        config.pop("seed")
-        groups.setdefault(json.dumps(config, sort_keys=True, default=str), []).append(i)
+        groups.setdefault(_but_seed(cfg) if batchable(cfg) else f"single {i}", []).append(i)
     return [members[i:i + size] for members in groups.values()
             for i in range(0, len(members), size)]
+
+
+def _but_seed(cfg: ExperimentConfig) -> str:
+    config = cfg.to_dict()
+    config.pop("seed")
+    return json.dumps(config, sort_keys=True, default=str)
+
+
+def _check_one_group(cfgs: list[ExperimentConfig]) -> None:
+    if len({_but_seed(cfg) for cfg in cfgs}) > 1:
+        raise ValueError("a batch holds trials that differ only in their seed (batch_groups)")
 
 
 class _Controller:
@@ -95,6 +101,7 @@ class _Controller:
 
 def simulate_batch(cfgs: list[ExperimentConfig]) -> list[tuple[Trace, dict]]:
     """Run B trials that differ only in their seed; their traces and facts, as simulate()."""
+    _check_one_group(cfgs)
     trials: list[QuadrupedTrial] = []
     try:
         for cfg in cfgs:
@@ -147,8 +154,9 @@ def run_batch(cfgs: list[ExperimentConfig], study: str = "run", commit: str = ""
     """The rows of run_trial for trials that differ only in their seed, stepped together. If
     the batch fails as a whole, each trial runs alone, so a failing trial is an error row of
     its own and the others are unaffected."""
-    if len(cfgs) == 1 and not batchable(cfgs[0]):
-        return [run_trial(cfgs[0], study, commit=commit)[0]]
+    _check_one_group(cfgs)
+    if not batchable(cfgs[0]):
+        return [run_trial(cfg, study, commit=commit)[0] for cfg in cfgs]
     began = time.perf_counter()
     try:
         results = simulate_batch(cfgs)

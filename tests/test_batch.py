@@ -1,0 +1,51 @@
+"""Batched MuJoCo trials give the rows of the trials run alone, whatever the batch."""
+
+import math
+
+import pytest
+
+from cpgexp.config import compose
+from cpgexp.quadruped.batch import batch_groups, run_batch
+from cpgexp.quadruped.trial import run_trial
+
+SHORT = ["sim=mujoco", "sim.duration_s=3", "sim.hold_updates=30"]
+
+
+def _configs(overrides: list[str], seeds) -> list:
+    return [compose(SHORT + overrides + [f"seed={s}"]) for s in seeds]
+
+
+def _metrics(row: dict) -> dict:
+    """Every column but the wall time, NaN made comparable."""
+    return {k: ("nan" if isinstance(v, float) and math.isnan(v) else v)
+            for k, v in row.items() if k != "wall_s"}
+
+
+@pytest.mark.parametrize("overrides", [
+    ["feedback=pm"],
+    ["feedback=pr", "scenario=noise"],
+    ["feedback=pr", "scenario=damage"],
+    ["feedback=pm", "scenario=load"],
+    ["feedback=tegotae", "cpg=hopf"],
+    ["perturbation=push", "perturbation.t_s=1"],
+    ["perturbation=sensor", "perturbation.t_s=1", "terrain=rough"],
+])
+def test_a_batch_gives_each_trial_its_row_alone(overrides):
+    configs = _configs(overrides, [2, 0, 1])
+    alone = [_metrics(run_trial(cfg)[0]) for cfg in configs]
+    batched = [_metrics(row) for row in run_batch(configs)]
+    assert batched == alone
+    assert len({row["phi12"] for row in alone}) > 1  # the seeds made different trials
+    assert _metrics(run_batch(configs[1:2])[0]) == alone[1]  # and a batch of one
+
+
+def test_batches_hold_only_configs_that_differ_in_the_seed():
+    configs = (_configs(["feedback=pm"], range(5)) + _configs(["feedback=pr"], range(2))
+               + [compose(["seed=0"])])  # PyBullet: never batched
+    assert batch_groups(configs, size=2) == [[0, 1], [2, 3], [4], [5, 6], [7]]
+
+
+def test_a_batch_of_different_configs_is_refused():
+    configs = _configs(["feedback=pm"], [0]) + _configs(["feedback=pm", "feedback.gain=0.2"], [1])
+    with pytest.raises(ValueError, match="differ only in their seed"):
+        run_batch(configs)
