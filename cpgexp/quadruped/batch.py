@@ -23,8 +23,6 @@ from typing import Sequence
 import numpy as np
 
 from cpgexp.config import ExperimentConfig
-from cpgexp.engines.mujoco import rpy_from_quat
-from cpgexp.engines.mujoco_batch import MujocoBatch
 from cpgexp.quadruped.trial import (QuadrupedTrial, Trace, error_columns, evaluate,
                                     make_feedback, row_head, row_tail, run_trial)
 from cpgexp.schema import LEGS
@@ -113,6 +111,9 @@ def simulate_batch(cfgs: list[ExperimentConfig]) -> list[tuple[Trace, dict]]:
 
 
 def _run(cfg: ExperimentConfig, trials: list[QuadrupedTrial]) -> list[tuple[Trace, dict]]:
+    from cpgexp.engines.mujoco import rpy_from_quat
+    from cpgexp.engines.mujoco_batch import MujocoBatch
+
     sim, count = cfg.sim, len(trials)
     quads = [t.world for t in trials]
     engine = MujocoBatch([q.engine for q in quads])

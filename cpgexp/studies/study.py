@@ -58,6 +58,27 @@ def run_spec(spec: dict) -> dict:
     return row
 
 
+def spec_batches(specs: list[dict], jobs: int) -> list[list[dict]]:
+    """Specs in batches a worker steps together (quadruped.batch: MuJoCo trials that differ
+    only in their seed), small enough that every worker gets work."""
+    from cpgexp.quadruped.batch import DEFAULT_BATCH, batch_groups
+
+    size = max(1, min(DEFAULT_BATCH, -(-len(specs) // jobs)))
+    groups = batch_groups([from_dict(spec["config"]) for spec in specs], size)
+    return [[specs[i] for i in group] for group in groups]
+
+
+def run_spec_batch(specs: list[dict]) -> list[dict]:
+    """Worker entry point for a batch of spec_batches: one row per spec, in order."""
+    from cpgexp.quadruped.batch import run_batch
+
+    rows = run_batch([from_dict(spec["config"]) for spec in specs], specs[0]["study"],
+                     specs[0]["commit"])
+    for row, spec in zip(rows, specs):
+        row.update(spec["swept"])
+    return rows
+
+
 def run_single(cfg: ExperimentConfig, out: Path | None, trace: bool = False,
                gui: bool = False, on_update: Callable | None = None) -> tuple[dict, Path]:
     """One trial in its own folder: config.yaml, trials.csv (+ trace.npz); `on_update` sees
@@ -103,11 +124,11 @@ class Study:
         """Run `todo`, appending and flushing each row as it finishes; yields the rows."""
         if not todo:
             return
-        specs = [spec.as_dict() for spec in todo]
-        rows = (run_local(run_spec, specs, jobs) if executor == "local"
-                else run_submitit(run_spec, specs, jobs, self.folder / "submitit"))
+        batches = spec_batches([spec.as_dict() for spec in todo], jobs)
+        done = (run_local(run_spec_batch, batches, jobs) if executor == "local"
+                else run_submitit(run_spec_batch, batches, jobs, self.folder / "submitit"))
         with TrialTable(self.folder / "trials.csv", self.columns) as table:
-            for row in rows:
+            for row in (row for rows in done for row in rows):
                 table.add(row)
                 yield row
 
