@@ -5,10 +5,16 @@ the two are compared under the same machine load.
 - raw: physics steps per second of the default quadruped standing with its motors holding
   a pose and nothing else (the engine's limit; MuJoCo steps them in one mj_step call).
 - trial: a full default trial, as simulated seconds per wall second and as physics steps
-  per second over raw.
-- scale: trials per minute with 1 and with 2 local workers.
-- memory: the largest worker's peak RSS, and the RSS growth of one worker over many
-  consecutive trials.
+  per second over raw; inside it, the engine's own step time (the physics steps per second
+  of a walking robot, which has more contacts than the standing one) and python_share,
+  the share of the trial's wall time outside the engine's step (engines.clock).
+- batch: trials per second and python_share of B trials stepped together (quadruped.batch)
+  for B in BATCH_SIZES (MuJoCo; PyBullet trials are not batched), the best B, and the
+  paper's 765 trials estimated at that B on 2 workers.
+- scale: trials per minute with 1 and with 2 local workers, batched as studies batch them
+  (studies.study.spec_batches), and the paper's 765 trials at that rate.
+- memory: the largest worker's peak RSS (one trial, and one study batch), and the RSS
+  growth of one worker over many consecutive trials.
 - env: a 200-step random-action rollout of the Gymnasium environment QuadrupedCPG-v0
   (reset, with its hold, included) against the CLI's trial loop over the same hold and
   updates.
@@ -26,15 +32,18 @@ import time
 from pathlib import Path
 from typing import Callable
 
-from cpgexp.config import ExperimentConfig, compose
+from cpgexp.config import ExperimentConfig, compose, from_dict
+from cpgexp.engines.clock import step_clock
 from cpgexp.executors import run_local
+from cpgexp.quadruped.batch import DEFAULT_BATCH, batchable, run_batch
 from cpgexp.studies.grid import TrialSpec
-from cpgexp.studies.study import run_spec
+from cpgexp.studies.study import run_spec, run_spec_batch, spec_batches
 
 
 ENGINES = ("pybullet", "mujoco")
 RATIO = "mujoco_over_pybullet"
 PAPER_STUDY_TRIALS = 765  # Fig. 4 (390 trials), Fig. 5 (255), Fig. 7-9 (120): 15 seeds each
+BATCH_SIZES = (1, 4, 16, 64)
 
 
 def raw_steps_per_s(cfg: ExperimentConfig, steps: int = 2400) -> float:
@@ -156,12 +165,39 @@ def _memory_run(spec_and_count: tuple[dict, int]) -> tuple[float, float, float]:
 
 
 def _trials_per_min(specs: list[dict], jobs: int) -> float:
-    """Trials per minute of one batch on `jobs` workers."""
+    """Trials per minute of `specs` on `jobs` workers, batched as a study batches them."""
     began = time.perf_counter()
-    rows = list(run_local(run_spec, specs, jobs))
+    rows = [row for rows in run_local(run_spec_batch, spec_batches(specs, jobs), jobs)
+            for row in rows]
     elapsed = time.perf_counter() - began
     assert len(rows) == len(specs)
     return 60.0 * len(specs) / elapsed
+
+
+def _scale_trials(cfg: ExperimentConfig, trials: int) -> int:
+    """Trials per worker in the scale stage: one full study batch where trials are batched."""
+    return DEFAULT_BATCH if batchable(cfg) else trials
+
+
+def _batch_figures(cfg: ExperimentConfig, sizes: tuple[int, ...]) -> dict[str, float]:
+    """Trials per second and python_share of one batch of each size; the best size."""
+    figures: dict[str, float] = {}
+    best = (0.0, 1)
+    for size in sizes:
+        rate = share = float("nan")
+        if size == 1 or batchable(cfg):
+            cfgs = [from_dict({**cfg.to_dict(), "seed": seed}) for seed in range(size)]
+            with step_clock(cfg.sim.name) as clock:
+                began = time.perf_counter()
+                run_batch(cfgs, "bench")
+                wall = time.perf_counter() - began
+            rate, share = size / wall, 1.0 - clock.seconds / wall
+            best = max(best, (rate, size))
+        figures[f"trials_per_s_batch_{size}"] = rate
+        figures[f"python_share_batch_{size}"] = share
+    figures["best_batch"] = best[1]
+    figures["python_share_best_batch"] = figures[f"python_share_batch_{best[1]}"]
+    return figures
 
 
 def run_bench(overrides: list[str], trials: int = 6, memory_trials: int = 200,
@@ -184,9 +220,12 @@ def run_bench(overrides: list[str], trials: int = 6, memory_trials: int = 200,
         "physics_hz": cfg.sim.control_hz * cfg.sim.physics_substeps,
         "solver_iterations": cfg.sim.solver_iterations, "raw_steps_per_s": raw_steps_per_s(cfg)})
     each("one full trial", lambda e, cfg: _one_trial(cfg, figures[e]["raw_steps_per_s"]))
-    each(f"{trials} trials on 1 worker", lambda e, cfg: {
-        "trials_per_min_1_worker": _trials_per_min(_specs(cfg, trials), 1)})
-    each(f"{2 * trials} trials on 2 workers", lambda e, cfg: _two_workers(cfg, trials, figures[e]))
+    each(f"batches of {', '.join(map(str, BATCH_SIZES))} trials",
+         lambda e, cfg: _batch_figures(cfg, BATCH_SIZES))
+    each("trials on 1 worker", lambda e, cfg: {
+        "trials_per_min_1_worker": _trials_per_min(_specs(cfg, _scale_trials(cfg, trials)), 1)})
+    each("twice as many trials on 2 workers",
+         lambda e, cfg: _two_workers(cfg, _scale_trials(cfg, trials), figures[e]))
     each(f"memory over {memory_trials} consecutive short trials in one worker",
          lambda e, cfg: _memory(overrides + [f"sim={e}"], cfg, memory_trials))
     # last: these load the EGL plugin into this process, and the memory stage forks its
@@ -212,21 +251,28 @@ def _video_figures(overrides: list[str]) -> dict[str, float]:
 
 def _one_trial(cfg: ExperimentConfig, raw: float) -> dict[str, float]:
     sim = cfg.sim
-    began = time.perf_counter()
-    row = run_spec(_specs(cfg, 1)[0])
-    wall = time.perf_counter() - began
+    with step_clock(sim.name) as clock:
+        began = time.perf_counter()
+        row = run_spec(_specs(cfg, 1)[0])
+        wall = time.perf_counter() - began
     simulated_s = sim.hold_updates / sim.control_hz + sim.duration_s
     physics_steps = simulated_s * sim.control_hz * sim.physics_substeps
     return {"trial_wall_s": wall, "trial_realtime_factor": simulated_s / wall,
             "trial_over_raw": physics_steps / wall / raw,
+            "trial_engine_step_s": clock.seconds,
+            "trial_engine_steps_per_s": physics_steps / clock.seconds,
+            "python_share": 1.0 - clock.seconds / wall,
             "trial_status_ok": float(row["status"] in ("ok", "fell"))}
 
 
 def _two_workers(cfg: ExperimentConfig, trials: int, so_far: dict[str, float]) -> dict[str, float]:
     per_min = _trials_per_min(_specs(cfg, 2 * trials), 2)
-    return {"trials_per_min_2_workers": per_min,
-            "speedup_2_workers": per_min / so_far["trials_per_min_1_worker"],
-            "paper_studies_min_2_workers": PAPER_STUDY_TRIALS / per_min}
+    speedup = per_min / so_far["trials_per_min_1_worker"]
+    best_per_s = so_far[f"trials_per_s_batch_{so_far['best_batch']}"]
+    return {"trials_per_min_2_workers": per_min, "speedup_2_workers": speedup,
+            "paper_studies_min_2_workers": PAPER_STUDY_TRIALS / per_min,
+            "paper_studies_min_best_batch_estimate":
+                PAPER_STUDY_TRIALS / (best_per_s * speedup) / 60.0}
 
 
 def _memory(overrides: list[str], cfg: ExperimentConfig, memory_trials: int) -> dict[str, float]:
@@ -236,8 +282,20 @@ def _memory(overrides: list[str], cfg: ExperimentConfig, memory_trials: int) -> 
         warm, last, peak_short = pool.submit(_memory_run, (_specs(short, 1)[0], memory_trials)).result()
     with cf.ProcessPoolExecutor(max_workers=1, mp_context=context) as pool:
         peak_full = pool.submit(_memory_run, (_specs(cfg, 1)[0], 0)).result()[2]
-    return {"peak_rss_mb": max(peak_short, peak_full), "rss_growth_mb": last - warm,
-            "memory_trials": memory_trials}
+    peak_batch = float("nan")  # PyBullet trials are not batched: its peak is one trial's
+    if batchable(cfg):
+        with cf.ProcessPoolExecutor(max_workers=1, mp_context=context) as pool:
+            peak_batch = pool.submit(_batch_peak_rss, _specs(cfg, DEFAULT_BATCH)).result()
+    return {"peak_rss_mb": max(peak_short, peak_full, peak_batch if batchable(cfg) else 0.0),
+            "peak_rss_batch_mb": peak_batch,
+            "rss_growth_mb": last - warm, "memory_trials": memory_trials}
+
+
+def _batch_peak_rss(specs: list[dict]) -> float:
+    """In a fresh worker: the peak RSS of one study batch of full trials."""
+    for batch in spec_batches(specs, 1):
+        run_spec_batch(batch)
+    return _peak_rss_mb()
 
 
 def write_bench(folder: Path, figures: dict[str, dict[str, float]]) -> Path:

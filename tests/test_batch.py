@@ -49,3 +49,32 @@ def test_a_batch_of_different_configs_is_refused():
     configs = _configs(["feedback=pm"], [0]) + _configs(["feedback=pm", "feedback.gain=0.2"], [1])
     with pytest.raises(ValueError, match="differ only in their seed"):
         run_batch(configs)
+
+
+@pytest.mark.parametrize("engine", ["mujoco", "pybullet"])
+def test_the_step_clock_times_the_engine_inside_a_trial_and_lets_go(engine):
+    import time
+
+    import mujoco
+
+    from cpgexp.engines.clock import step_clock
+    from cpgexp.engines.pybullet import QuadrupedWorld
+
+    step, build = mujoco.mj_step, QuadrupedWorld.__init__
+    cfg = compose([f"sim={engine}", "sim.duration_s=1", "sim.hold_updates=30"])
+    with step_clock(engine) as clock:
+        began = time.perf_counter()
+        run_trial(cfg)
+        wall = time.perf_counter() - began
+    assert 0 < clock.seconds < wall
+    assert (mujoco.mj_step, QuadrupedWorld.__init__) == (step, build)
+
+
+def test_bench_batch_figures_are_shares_and_rates():
+    from cpgexp.bench import _batch_figures
+
+    figures = _batch_figures(compose(SHORT), (1, 2))
+    assert figures["best_batch"] in (1, 2)
+    for size in (1, 2):
+        assert figures[f"trials_per_s_batch_{size}"] > 0
+        assert 0 < figures[f"python_share_batch_{size}"] < 1
