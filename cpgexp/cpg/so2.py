@@ -8,6 +8,8 @@ so one update of the four legs' CPGs is a single matrix product.
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 from cpgexp.cpg import period_from_zero_crossings
@@ -63,9 +65,17 @@ def limit_cycle_state(weights: np.ndarray, bias: float, warmup: int = 2000) -> n
     """A point on the free-running limit cycle, reached from a small initial state.
 
     Starting every trial from the same point of the attractor makes the CPGs start "in
-    phase from the same state" (paper §3, n0) independent of the warm-up length.
+    phase from the same state" (paper §3, n0) independent of the warm-up length. Every
+    trial of a study asks for the same point: it is computed once per process (about 3000
+    updates, a tenth of a MuJoCo trial's time otherwise).
     """
-    osc = SO2Oscillators(weights, bias, np.array([[0.0], [0.2]]))
+    weights = np.asarray(weights, dtype=float)
+    return _limit_cycle_state(tuple(weights.ravel()), float(bias), warmup).copy()
+
+
+@functools.lru_cache(maxsize=64)
+def _limit_cycle_state(weights: tuple[float, ...], bias: float, warmup: int) -> np.ndarray:
+    osc = SO2Oscillators(np.array(weights).reshape(2, 2), bias, np.array([[0.0], [0.2]]))
     for _ in range(warmup):
         osc.step()
     # advance to the first update where o1 crosses from negative to non-negative with o2 > 0

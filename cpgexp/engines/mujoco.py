@@ -163,11 +163,20 @@ def _index(indices: list[int]) -> slice | np.ndarray:
 
 def rpy_from_quat(wxyz: np.ndarray) -> np.ndarray:
     """Roll, pitch, yaw as PyBullet's getEulerFromQuaternion gives them."""
-    w, x, y, z = wxyz.tolist()
+    return np.array(_rpy(*wxyz.tolist()))
+
+
+def rpy_series(wxyz: np.ndarray) -> np.ndarray:
+    """rpy_from_quat of each row of (T, 4), with the same float operations (numpy's own
+    vectorised atan2 and asin differ from the math module's in the last bit)."""
+    return np.array([_rpy(*q) for q in wxyz.tolist()]).reshape(len(wxyz), 3)
+
+
+def _rpy(w: float, x: float, y: float, z: float) -> tuple[float, float, float]:
     roll = math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
     pitch = math.asin(max(-1.0, min(1.0, 2 * (w * y - z * x))))
     yaw = math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
-    return np.array([roll, pitch, yaw])
+    return roll, pitch, yaw
 
 
 class MujocoQuadrupedWorld:

@@ -31,13 +31,19 @@ class MujocoBatch:
             raise ValueError("a MuJoCo batch needs worlds of one structure (same config but seed)")
         self.worlds = worlds
         self.pairs = [(w.model, w.data) for w in worlds]
+        if not (isinstance(first._servos, slice) and isinstance(first._grf, slice)):
+            raise ValueError("a MuJoCo batch needs the servos and touch sensors in model order")
+        # views into each world's fixed buffers, made once: a binding's attribute access
+        # builds a new array object each time (efc_force is not fixed: read per step)
+        self._views = [(m.eq_data[first._servos, 0], d.sensordata[first._grf], d.qvel, d.qpos)
+                       for m, d in self.pairs]
         count = len(worlds)
         self.hip1 = first.robot_cfg.hip1_rad
         self.substeps = first.sim.physics_substeps
         self.every_substep = first.sim.grf_every_substep
         self.magnitude = first._force_magnitude
         self.qpos_index, self.dof_index = first._qpos, first._dof
-        self.servos, self.sensors = first._servos, first._grf
+        self.servos = first._servos
         self.max_lead = np.array([[w._max_lead] for w in worlds])
         self.grf = np.zeros((count, len(LEGS)))
         self.joint_torque = np.zeros((count, JOINTS))
@@ -68,25 +74,25 @@ class MujocoBatch:
         q = self.joint_position
         lead = np.minimum(np.maximum(flat - q, -self.max_lead), self.max_lead)
         commands = q + lead
-        step, substeps, sensors, servos = mujoco.mj_step, self.substeps, self.sensors, self.servos
-        for b, (m, d) in enumerate(self.pairs):
-            m.eq_data[servos, 0] = commands[b]
+        step, substeps, servos = mujoco.mj_step, self.substeps, self.servos
+        for b, ((m, d), (servo_targets, touch, qvel, qpos)) in enumerate(zip(self.pairs, self._views)):
+            servo_targets[:] = commands[b]
             if self.magnitude:
                 self.grf[b] = self._magnitude_forces(b)
             elif self.every_substep:
                 step(m, d)
-                grf = d.sensordata[sensors].copy()
+                grf = touch.copy()
                 for _ in range(substeps - 1):
                     step(m, d)
-                    grf += d.sensordata[sensors]
+                    grf += touch
                 grf /= substeps
                 self.grf[b] = grf
             else:
                 step(m, d, substeps)
-                self.grf[b] = d.sensordata[sensors]
+                self.grf[b] = touch
             self.joint_torque[b] = d.efc_force[servos]
-            self.qvel[b] = d.qvel
-            self.qpos[b] = d.qpos
+            self.qvel[b] = qvel
+            self.qpos[b] = qpos
 
     def _magnitude_forces(self, b: int) -> np.ndarray:
         """robot.grf_sensing=magnitude: the contact loop of the world itself, per substep."""

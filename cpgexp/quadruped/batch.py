@@ -111,7 +111,7 @@ def simulate_batch(cfgs: list[ExperimentConfig]) -> list[tuple[Trace, dict]]:
 
 
 def _run(cfg: ExperimentConfig, trials: list[QuadrupedTrial]) -> list[tuple[Trace, dict]]:
-    from cpgexp.engines.mujoco import rpy_from_quat
+    from cpgexp.engines.mujoco import rpy_series
     from cpgexp.engines.mujoco_batch import MujocoBatch
 
     sim, count = cfg.sim, len(trials)
@@ -145,7 +145,7 @@ def _run(cfg: ExperimentConfig, trials: list[QuadrupedTrial]) -> list[tuple[Trac
                       np.ascontiguousarray(torque[:, b]),
                       np.ascontiguousarray(qvel[:, b, engine.dof_index]),
                       np.ascontiguousarray(qpos[:, b, 0:3]),
-                      np.array([rpy_from_quat(q) for q in qpos[:, b, 3:7]]).reshape(total, 3))
+                      rpy_series(qpos[:, b, 3:7]))
         results.append((trace, {"robot_mass": quad.robot_mass, "total_mass": quad.total_mass,
                                 "standing_height": quad.standing_height}))
     return results
