@@ -8,7 +8,7 @@ from cpgexp.config import compose
 from cpgexp.quadruped.batch import batch_groups, run_batch
 from cpgexp.quadruped.trial import run_trial
 
-SHORT = ["sim=mujoco", "sim.duration_s=3", "sim.hold_updates=30"]
+SHORT = ["sim=mujoco", "sim.duration_s=3", "sim.hold_updates=30"]  # variation on (defaults)
 
 
 def _configs(overrides: list[str], seeds) -> list:

@@ -10,7 +10,8 @@ The trials of one batch share everything but the seed (batch_groups), so they sh
 CPG weights, the feedback law, the motor map and the robot's weight. Each trial is built
 by QuadrupedTrial, so its seeded draws (CPG start, release height, pushes, S2 noise) come
 from its own generator in the same order as alone, and its row is the row of run_trial:
-the same seed gives the same row with a batch of 1 and of 16.
+the same seed gives the same row with a batch of 1 and of 16, variation included (the
+sense/command asynchrony, release pose and foot contacts of quadruped.variation).
 """
 
 from __future__ import annotations
@@ -56,8 +57,39 @@ def _check_one_group(cfgs: list[ExperimentConfig]) -> None:
         raise ValueError("a batch holds trials that differ only in their seed (batch_groups)")
 
 
+class _Links:
+    """The B trials' LinkAsynchrony (quadruped.variation) as one. Each trial's link draws
+    two numbers per update from a stream of its own, so all its draws are taken at once:
+    `rng.random((updates, 2))` is the same sequence as `updates` calls of `rng.random(2)`."""
+
+    def __init__(self, trials: list[QuadrupedTrial], updates: int) -> None:
+        late = np.stack([t.link.rng.random((updates, 2)) < t.link.prob for t in trials], axis=1)
+        self.late_command = np.repeat(late[:, :, 0], len(LEGS), axis=1)  # (updates, 4B)
+        self.late_sense = late[:, :, 1, None]  # (updates, B, 1)
+        self.command_sent: np.ndarray | None = None
+        self.sensed: np.ndarray | None = None
+        self.update = 0
+
+    def command(self, new: np.ndarray) -> np.ndarray:
+        """What each world receives this update, (2, 4B)."""
+        if self.command_sent is None:
+            self.command_sent = new
+        else:
+            self.command_sent = np.where(self.late_command[self.update], self.command_sent, new)
+        return self.command_sent
+
+    def sense(self, new: np.ndarray) -> np.ndarray:
+        """What each controller reads this update, (B, 4); call after command()."""
+        if self.sensed is None:
+            self.sensed = new.copy()
+        else:
+            self.sensed = np.where(self.late_sense[self.update], self.sensed, new)
+        self.update += 1
+        return self.sensed
+
+
 class _Controller:
-    """The B trials' CPGs, feedback, S2 noise, sensor faults and GRF filter as one."""
+    """The B trials' CPGs, feedback, motor map, S2 noise, sensor faults and GRF filter as one."""
 
     def __init__(self, cfg: ExperimentConfig, trials: list[QuadrupedTrial]) -> None:
         first = trials[0]
@@ -122,6 +154,7 @@ def _run(cfg: ExperimentConfig, trials: list[QuadrupedTrial]) -> list[tuple[Trac
     locked_pose = quads[0].locked_pose
     hold = sim.hold_updates
     total = hold + int(round(sim.duration_s * sim.control_hz))
+    links = _Links(trials, total)
     legs = len(LEGS)
     outputs = np.empty((total, 2, legs * count))
     sensed = np.empty((total, legs * count))
@@ -133,8 +166,8 @@ def _run(cfg: ExperimentConfig, trials: list[QuadrupedTrial]) -> list[tuple[Trac
         outputs[n] = control.cpg.outputs
         for quad in quads:
             quad.begin_update()
-        engine.step(control.motor_targets(), locked_pose)
-        sensed[n] = grf = control.sense(engine.grf)
+        engine.step(links.command(control.motor_targets()), locked_pose)
+        sensed[n] = grf = control.sense(links.sense(engine.grf))
         control.step(grf)
         force[n], torque[n], qvel[n], qpos[n] = engine.grf, engine.joint_torque, engine.qvel, engine.qpos
     results = []
