@@ -39,6 +39,13 @@ def test_a_batch_gives_each_trial_its_row_alone(overrides):
     assert _metrics(run_batch(configs[1:2])[0]) == alone[1]  # and a batch of one
 
 
+def test_a_batch_of_16_gives_the_rows_of_batches_of_1():
+    configs = [compose(["sim=mujoco", "sim.duration_s=1.5", "sim.hold_updates=30", f"seed={s}"])
+               for s in range(16)]
+    assert ([_metrics(r) for r in run_batch(configs)]
+            == [_metrics(run_batch([cfg])[0]) for cfg in configs])
+
+
 def test_batches_hold_only_configs_that_differ_in_the_seed():
     configs = (_configs(["feedback=pm"], range(5)) + _configs(["feedback=pr"], range(2))
                + [compose(["seed=0"])])  # PyBullet: never batched

@@ -122,8 +122,10 @@ class QuadrupedWorld:
         self.robot_mass = sum(c.getDynamicsInfo(self.body, j)[0] for j in [-1] + self.joint_list)
         self.payload_mass = 0.0
         self._hold = None
-        self._leg_of_link = np.full(c.getNumJoints(self.body) + 1, -1)
-        self._leg_of_link[self.foot_links + 1] = np.arange(len(LEGS))
+        self._leg_of_link = [-1] * (c.getNumJoints(self.body) + 1)  # by link index + 1
+        for leg, link in enumerate(self.foot_links.tolist()):
+            self._leg_of_link[link + 1] = leg
+        self._full_torque = [robot.max_torque_nm] * len(self.joint_list)
         self._locked = locked_joints(scenario)
         self._payload = payload(scenario)
         if self._payload is not None:
@@ -228,19 +230,20 @@ class QuadrupedWorld:
 
         Joints locked by the scenario keep `locked_pose` (2, K) with a stiff, strong motor.
         """
-        robot = self.robot_cfg
         targets = self._targets(hip2_knee)
-        forces = np.full(targets.shape, robot.max_torque_nm)
+        forces = self._full_torque
         if locked_pose is not None and self._locked.any():
             locked_targets = self._targets(locked_pose)
             targets = np.where(self._locked, locked_targets, targets)
-            forces = np.where(self._locked, LOCKED_JOINT_TORQUE_NM, forces)
+            forces = np.where(self._locked, LOCKED_JOINT_TORQUE_NM,
+                              self.robot_cfg.max_torque_nm).ravel().tolist()
         self._motor_control(
             self.body, self.joint_list, pybullet.POSITION_CONTROL,
-            targetPositions=targets.ravel().tolist(), forces=forces.ravel().tolist(),
+            targetPositions=targets.ravel().tolist(), forces=forces,
             positionGains=self._gains[0], velocityGains=self._gains[1],
         )
-        contacts: list[tuple[int, float]] = []  # (link, force) of the sampled substeps
+        grf = [0.0] * len(LEGS)  # summed per leg over the sampled substeps, in contact order
+        leg_of_link, magnitude = self._leg_of_link, self._force_magnitude
         substeps = self.sim.physics_substeps
         sample_every = 1 if self.sim.grf_every_substep else substeps
         for substep in range(1, substeps + 1):
@@ -249,13 +252,11 @@ class QuadrupedWorld:
                                                self._base_pose(self.body)[0], pybullet.WORLD_FRAME)
             self._step_simulation()
             if substep % sample_every == 0:
-                points = self._contact_points(self.body, self.plane)
-                if self._force_magnitude:  # normal and both friction components
-                    contacts.extend((p[3], math.sqrt(p[9] ** 2 + p[10] ** 2 + p[12] ** 2))
-                                    for p in points)
-                else:
-                    contacts.extend((p[3], p[9]) for p in points)
-        grf = self._foot_forces(contacts) / (substeps // sample_every)
+                for p in self._contact_points(self.body, self.plane):
+                    leg = leg_of_link[p[3] + 1]
+                    if leg >= 0:  # normal force, or with its two friction components
+                        grf[leg] += math.sqrt(p[9] ** 2 + p[10] ** 2 + p[12] ** 2) if magnitude else p[9]
+        grf = np.array(grf) / (substeps // sample_every)
         states = self._joint_states(self.body, self.joint_list)
         position, orientation = self._base_pose(self.body)
         return Observation(
@@ -266,15 +267,6 @@ class QuadrupedWorld:
             base_position=np.array(position),
             base_rpy=np.array(self._euler(orientation)),
         )
-
-    def _foot_forces(self, contacts: list[tuple[int, float]]) -> np.ndarray:
-        """Summed force per leg of (link, force) pairs; contacts off the feet ignored."""
-        if not contacts:
-            return np.zeros(len(LEGS))
-        contact = np.array(contacts)
-        legs = self._leg_of_link[contact[:, 0].astype(int) + 1]
-        on_foot = legs >= 0
-        return np.bincount(legs[on_foot], weights=contact[on_foot, 1], minlength=len(LEGS))
 
     def foot_depth(self, hip2_knee: np.ndarray) -> float:
         """Depth of the lowest foot below the base origin in a pose (2, K), body level."""
