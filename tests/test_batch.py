@@ -85,3 +85,15 @@ def test_bench_batch_figures_are_shares_and_rates():
     for size in (1, 2):
         assert figures[f"trials_per_s_batch_{size}"] > 0
         assert 0 < figures[f"python_share_batch_{size}"] < 1
+
+
+def test_rpy_series_is_rpy_from_quat_bit_for_bit():
+    import numpy as np
+
+    from cpgexp.engines.mujoco import rpy_from_quat, rpy_series
+
+    q = np.random.default_rng(1).normal(size=(2000, 4))
+    q /= np.linalg.norm(q, axis=1, keepdims=True)
+    q[:3] = [[1, 0, 0, 0], [0.7071068, 0, 0.7071068, 0], [np.nan, 0, 0, 0]]  # level, |sin| ≥ 1
+    one_by_one = np.array([rpy_from_quat(row) for row in q])
+    np.testing.assert_array_equal(rpy_series(q), one_by_one)  # NaN where NaN, else equal bits

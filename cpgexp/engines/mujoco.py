@@ -176,10 +176,20 @@ def rpy_from_quat(wxyz: np.ndarray) -> np.ndarray:
     return np.array(_rpy(*wxyz.tolist()))
 
 
+_ATAN2 = np.frompyfunc(math.atan2, 2, 1)
+_ASIN = np.frompyfunc(math.asin, 1, 1)
+
+
 def rpy_series(wxyz: np.ndarray) -> np.ndarray:
-    """rpy_from_quat of each row of (T, 4), with the same float operations (numpy's own
-    vectorised atan2 and asin differ from the math module's in the last bit)."""
-    return np.array([_rpy(*q) for q in wxyz.tolist()]).reshape(len(wxyz), 3)
+    """rpy_from_quat of each row of (T, 4), bit for bit: numpy's own vectorised atan2 and
+    asin differ from the math module's in the last bit, so those two go through math."""
+    w, x, y, z = np.asarray(wxyz, dtype=float).T
+    roll = _ATAN2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
+    sine = 2 * (w * y - z * x)
+    sine = np.where(sine < 1.0, sine, 1.0)  # max(-1, min(1, ·)) as Python's: NaN -> 1
+    pitch = _ASIN(np.where(sine > -1.0, sine, -1.0))
+    yaw = _ATAN2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
+    return np.stack([roll, pitch, yaw], axis=1).astype(float)
 
 
 def _rpy(w: float, x: float, y: float, z: float) -> tuple[float, float, float]:

@@ -50,6 +50,7 @@ class MujocoBatch:
         self.qvel = np.zeros((count, first.model.nv))
         self.qpos = np.array([d.qpos for _, d in self.pairs])
         self._targets = np.empty((count, len(LEGS), 3))
+        self._touched = np.empty((count, self.substeps, len(LEGS)))  # each substep's touch
 
     def read_state(self) -> None:
         """Copy every world's qpos (after a reset the worlds were moved outside step)."""
@@ -74,25 +75,27 @@ class MujocoBatch:
         q = self.joint_position
         lead = np.minimum(np.maximum(flat - q, -self.max_lead), self.max_lead)
         commands = q + lead
-        step, substeps, servos = mujoco.mj_step, self.substeps, self.servos
+        step, substeps, servos, touched = mujoco.mj_step, self.substeps, self.servos, self._touched
         for b, ((m, d), (servo_targets, touch, qvel, qpos)) in enumerate(zip(self.pairs, self._views)):
             servo_targets[:] = commands[b]
             if self.magnitude:
                 self.grf[b] = self._magnitude_forces(b)
             elif self.every_substep:
-                step(m, d)
-                grf = touch.copy()
-                for _ in range(substeps - 1):
+                for substep in touched[b]:
                     step(m, d)
-                    grf += touch
-                grf /= substeps
-                self.grf[b] = grf
+                    substep[:] = touch
             else:
                 step(m, d, substeps)
                 self.grf[b] = touch
             self.joint_torque[b] = d.efc_force[servos]
             self.qvel[b] = qvel
             self.qpos[b] = qpos
+        if self.every_substep and not self.magnitude:  # the mean in the world's own order
+            grf = touched[:, 0].copy()
+            for substep in range(1, substeps):
+                grf += touched[:, substep]
+            grf /= substeps
+            self.grf[:] = grf
 
     def _magnitude_forces(self, b: int) -> np.ndarray:
         """robot.grf_sensing=magnitude: the contact loop of the world itself, per substep."""
