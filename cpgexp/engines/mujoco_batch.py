@@ -50,7 +50,8 @@ class MujocoBatch:
         self.qvel = np.zeros((count, first.model.nv))
         self.qpos = np.array([d.qpos for _, d in self.pairs])
         self._targets = np.empty((count, len(LEGS), 3))
-        self._touched = np.empty((count, self.substeps, len(LEGS)))  # each substep's touch
+        self._touch = np.empty((count, self.substeps, len(LEGS)))  # each substep's touch
+        self._touched = [list(rows) for rows in self._touch]
 
     def read_state(self) -> None:
         """Copy every world's qpos (after a reset the worlds were moved outside step)."""
@@ -83,7 +84,7 @@ class MujocoBatch:
             elif self.every_substep:
                 for substep in touched[b]:
                     step(m, d)
-                    substep[:] = touch
+                    substep[:] = touch  # a list of row views: iterating an array costs more
             else:
                 step(m, d, substeps)
                 self.grf[b] = touch
@@ -91,9 +92,9 @@ class MujocoBatch:
             self.qvel[b] = qvel
             self.qpos[b] = qpos
         if self.every_substep and not self.magnitude:  # the mean in the world's own order
-            grf = touched[:, 0].copy()
+            grf = self._touch[:, 0].copy()
             for substep in range(1, substeps):
-                grf += touched[:, substep]
+                grf += self._touch[:, substep]
             grf /= substeps
             self.grf[:] = grf
 
