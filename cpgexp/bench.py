@@ -179,8 +179,9 @@ def _scale_trials(cfg: ExperimentConfig, trials: int) -> int:
     return DEFAULT_BATCH if batchable(cfg) else trials
 
 
-def _batch_figures(cfg: ExperimentConfig, sizes: tuple[int, ...]) -> dict[str, float]:
-    """Trials per second and python_share of one batch of each size; the best size."""
+def _batch_figures(cfg: ExperimentConfig, sizes: tuple[int, ...], raw: float) -> dict[str, float]:
+    """Trials per second and python_share of one batch of each size; the best size, and its
+    physics steps per wall second over raw."""
     figures: dict[str, float] = {}
     best = (0.0, 1)
     for size in sizes:
@@ -195,8 +196,11 @@ def _batch_figures(cfg: ExperimentConfig, sizes: tuple[int, ...]) -> dict[str, f
             best = max(best, (rate, size))
         figures[f"trials_per_s_batch_{size}"] = rate
         figures[f"python_share_batch_{size}"] = share
+    sim = cfg.sim
+    steps = (sim.hold_updates + sim.duration_s * sim.control_hz) * sim.physics_substeps
     figures["best_batch"] = best[1]
     figures["python_share_best_batch"] = figures[f"python_share_batch_{best[1]}"]
+    figures["best_batch_over_raw"] = best[0] * steps / raw
     return figures
 
 
@@ -221,7 +225,7 @@ def run_bench(overrides: list[str], trials: int = 6, memory_trials: int = 200,
         "solver_iterations": cfg.sim.solver_iterations, "raw_steps_per_s": raw_steps_per_s(cfg)})
     each("one full trial", lambda e, cfg: _one_trial(cfg, figures[e]["raw_steps_per_s"]))
     each(f"batches of {', '.join(map(str, BATCH_SIZES))} trials",
-         lambda e, cfg: _batch_figures(cfg, BATCH_SIZES))
+         lambda e, cfg: _batch_figures(cfg, BATCH_SIZES, figures[e]["raw_steps_per_s"]))
     each("trials on 1 worker", lambda e, cfg: {
         "trials_per_min_1_worker": _trials_per_min(_specs(cfg, _scale_trials(cfg, trials)), 1)})
     each("twice as many trials on 2 workers",

@@ -80,8 +80,8 @@ def test_the_step_clock_times_the_engine_inside_a_trial_and_lets_go(engine):
 def test_bench_batch_figures_are_shares_and_rates():
     from cpgexp.bench import _batch_figures
 
-    figures = _batch_figures(compose(SHORT), (1, 2))
-    assert figures["best_batch"] in (1, 2)
+    figures = _batch_figures(compose(SHORT), (1, 2), raw=1e5)
+    assert figures["best_batch"] in (1, 2) and figures["best_batch_over_raw"] > 0
     for size in (1, 2):
         assert figures[f"trials_per_s_batch_{size}"] > 0
         assert 0 < figures[f"python_share_batch_{size}"] < 1
