@@ -24,6 +24,7 @@ from typing import Sequence
 import numpy as np
 
 from cpgexp.config import ExperimentConfig
+from cpgexp.quadruped.row import QuadrupedRow
 from cpgexp.quadruped.trial import (QuadrupedTrial, Trace, error_columns, evaluate,
                                     make_feedback, row_head, row_tail, run_trial)
 from cpgexp.schema import LEGS
@@ -205,6 +206,4 @@ def run_batch(cfgs: list[ExperimentConfig], study: str = "run", commit: str = ""
             row.update(error_columns(exc))
         rows.append(row)
     wall = (time.perf_counter() - began) / len(cfgs)
-    for row in rows:
-        row.update(row_tail(wall, commit))
-    return rows
+    return [QuadrupedRow.assemble({**row, **row_tail(wall, commit)}).as_dict() for row in rows]
