@@ -50,12 +50,13 @@ class Trace:
         np.savez_compressed(path, legs=np.array(LEGS), **self.__dict__)
 
 
-def make_feedback(cfg: ExperimentConfig, body_weight_n: float) -> Feedback:
+def make_feedback(cfg: ExperimentConfig, body_weight_n: float, legs: int = len(LEGS)) -> Feedback:
+    """The configured feedback law for `legs` oscillators (a batch of B trials has 4B)."""
     fb = cfg.feedback
     if fb.name == "pm":
         return PhaseModulation(fb.gain, body_weight_n)
     if fb.name == "pr":
-        return PhaseReset(fb.threshold, body_weight_n, len(LEGS))
+        return PhaseReset(fb.threshold, body_weight_n, legs)
     if fb.name == "tegotae":
         return Tegotae(fb.sigma, body_weight_n, cfg.sim.control_hz,
                        np.radians(cfg.robot.stance_phase_deg))
@@ -273,15 +274,28 @@ def run_trial(cfg: ExperimentConfig, study: str = "run", gui: bool = False,
     """One complete row of trials.csv (a QuadrupedRow, as a dict of its columns); a trial
     that raises becomes an 'error' row. A row whose keys are not the row's fields raises."""
     began = time.perf_counter()
-    values = {"study": study, "trial_key": cfg.key(), "seed": cfg.seed, "robot": cfg.robot.name,
-              "cpg": cfg.cpg.name, "feedback": cfg.feedback.name,
-              "feedback_param": feedback_param(cfg), "scenario": cfg.scenario.name}
+    values = row_head(cfg, study)
     trace = None
     try:
         trace, facts = simulate(cfg, gui=gui, on_update=on_update)
         values.update(evaluate(cfg, trace, facts))
     except Exception as exc:  # a crashing trial is a row, and the study goes on
-        values.update({"status": "error", "error": f"{type(exc).__name__}: {exc}"})
-    values.update({"wall_s": round(time.perf_counter() - began, 3), "version": __version__,
-                   "commit": commit})
+        values.update(error_columns(exc))
+    values.update(row_tail(time.perf_counter() - began, commit))
     return QuadrupedRow.assemble(values).as_dict(), trace
+
+
+def row_head(cfg: ExperimentConfig, study: str) -> dict:
+    """The columns that name a trial, before its metrics."""
+    return {"study": study, "trial_key": cfg.key(), "seed": cfg.seed, "robot": cfg.robot.name,
+            "cpg": cfg.cpg.name, "feedback": cfg.feedback.name,
+            "feedback_param": feedback_param(cfg), "scenario": cfg.scenario.name}
+
+
+def error_columns(exc: Exception) -> dict:
+    return {"status": "error", "error": f"{type(exc).__name__}: {exc}"}
+
+
+def row_tail(wall_s: float, commit: str) -> dict:
+    """The columns that describe the run, after the metrics."""
+    return {"wall_s": round(wall_s, 3), "version": __version__, "commit": commit}

@@ -20,7 +20,8 @@ from omegaconf import OmegaConf
 
 from cpgexp import __version__
 from cpgexp.config import ConfigError, ExperimentConfig, from_dict
-from cpgexp.executors import ROWS_DIR, Executor, SlurmExecutor, run_trials
+from cpgexp.executors import (EXECUTORS, ROWS_DIR, Executor, LocalExecutor, SlurmExecutor, run_local,
+                              run_trials)
 from cpgexp.resources import resolve_path
 from cpgexp.results import (FolderLock, ResultsError, TrialTable, arrived_rows, check_new_folder,
                             columns_for, complete_trial_keys, git_commit, new_run_dir,
@@ -94,6 +95,27 @@ def config_difference(saved: dict, planned: dict, prefix: str = "") -> list[str]
     return found
 
 
+def spec_batches(specs: list[dict], jobs: int) -> list[list[dict]]:
+    """Specs in batches a worker steps together (quadruped.batch: MuJoCo trials that differ
+    only in their seed), small enough that every worker gets work."""
+    from cpgexp.quadruped.batch import DEFAULT_BATCH, batch_groups
+
+    size = max(1, min(DEFAULT_BATCH, -(-len(specs) // jobs)))
+    groups = batch_groups([from_dict(spec["config"]) for spec in specs], size)
+    return [[specs[i] for i in group] for group in groups]
+
+
+def run_spec_batch(specs: list[dict]) -> list[dict]:
+    """Worker entry point for a batch of spec_batches: one row per spec, in order."""
+    from cpgexp.quadruped.batch import run_batch
+
+    rows = run_batch([from_dict(spec["config"]) for spec in specs], specs[0]["study"],
+                     specs[0]["commit"])
+    for row, spec in zip(rows, specs):
+        row.update(spec["swept"])
+    return rows
+
+
 def run_single(cfg: ExperimentConfig, out: Path | None, trace: bool = False,
                gui: bool = False, on_update: Callable | None = None) -> tuple[dict, Path]:
     """One trial in its own folder: config.yaml, trials.csv (+ trace.npz); `on_update` sees
@@ -151,8 +173,14 @@ class Study:
         if not todo:
             return
         specs = [spec.as_dict() for spec in todo]
-        rows = run_trials(run_spec, specs, [trial_key(spec) for spec in todo], jobs, executor,
-                          self.folder, self._failed, self.log)
+        settings = EXECUTORS[executor]() if isinstance(executor, str) else executor
+        if isinstance(settings, LocalExecutor):  # MuJoCo trials step in batches (quadruped.batch)
+            done = run_local(run_spec_batch, spec_batches(specs, jobs), jobs, self._failed_batch,
+                             settings, self.log)
+            rows = (row for batch in done for row in batch)
+        else:  # a cluster task per trial, each writing its own row file
+            rows = run_trials(run_spec, specs, [trial_key(spec) for spec in todo], jobs, settings,
+                              self.folder, self._failed, self.log)
         with TrialTable(self.folder / "trials.csv", self.columns) as table:
             finished = set(complete_trial_keys(self.folder / "trials.csv", self.columns))
             yield from self._merge(table, finished, rows)
@@ -168,6 +196,9 @@ class Study:
                 finished.add(key)
                 yield row
             (self.folder / ROWS_DIR / f"{key}.json").unlink(missing_ok=True)
+
+    def _failed_batch(self, batch: list[dict], why: str) -> list[dict]:
+        return [self._failed(spec, why) for spec in batch]
 
     def _failed(self, spec: dict, why: str) -> dict:
         row = failed_row(spec, why)
