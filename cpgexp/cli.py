@@ -16,13 +16,15 @@ from typing import Callable, Iterator, Optional
 import typer
 from rich.console import Console
 from rich.markup import escape
+from rich.progress import (BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn,
+                           TimeRemainingColumn)
 from rich.table import Table
 
 from cpgexp import __version__
 from cpgexp.config import ConfigError, ExperimentConfig, compose, compose_executor, split_executor
 from cpgexp.executors import ROWS_DIR, LocalExecutor, SlurmExecutor
 from cpgexp.results import ResultsError, new_run_dir
-from cpgexp.studies.grid import QUICK
+from cpgexp.studies.grid import DEFAULT_TRIALS, QUICK
 from cpgexp.studies.study import (Study, check_robot_files, check_trial_robot, check_workers,
                                   open_study, resume_study, run_single, summarise)
 from cpgexp.studies.study import report as report_study
@@ -39,6 +41,14 @@ errors = Console(stderr=True)
 
 OverridesArg = typer.Argument(None, help="Hydra overrides, e.g. feedback=pr seed=3",
                               show_default=False)
+
+
+def progress_bar(label: str, *fields: str) -> Progress:
+    """The CLI's progress bar: the label, the bar, done/total, the task's `fields` (rich
+    format strings), elapsed time and ETA."""
+    return Progress(TextColumn(label), BarColumn(), MofNCompleteColumn(),
+                    *(TextColumn(f) for f in fields), TimeElapsedColumn(), TextColumn("ETA"),
+                    TimeRemainingColumn(), console=console)
 
 
 def fail(message: str) -> None:
@@ -244,9 +254,6 @@ def record_trial(cfg: ExperimentConfig, out: Path | None, trace: bool, gui: bool
                  start_s: float) -> tuple[dict, Path, Path]:
     """run_single with a recorder on every update, under a progress bar of frames; a bare
     file name (no folder) is written into the run's results folder."""
-    from rich.progress import (BarColumn, MofNCompleteColumn, Progress, TextColumn,
-                               TimeElapsedColumn, TimeRemainingColumn)
-
     from cpgexp.quadruped.video import TrialRecorder
     from cpgexp.video import frame_count
 
@@ -257,9 +264,7 @@ def record_trial(cfg: ExperimentConfig, out: Path | None, trace: bool, gui: bool
     folder = new_run_dir("run", out, cfg.key())
     if video.parent == Path("."):
         video = folder / video.name
-    progress = Progress(TextColumn(f"[bold]{video.name}"), BarColumn(), MofNCompleteColumn(),
-                        TimeElapsedColumn(), TextColumn("ETA"), TimeRemainingColumn(),
-                        console=console)
+    progress = progress_bar(f"[bold]{video.name}")
     with progress:
         task = progress.add_task("frames", total=total)
         recorder = TrialRecorder(video, sim.control_hz, fps, size, overlay,
@@ -332,13 +337,8 @@ def run_study(command: str, overrides: list[str], trials: int | None, jobs: int 
 def _run_with_progress(study: Study, todo: list, jobs: int, settings, hint: str) -> None:
     """Run the pending trials under a progress bar. Ctrl-C, SIGTERM and a failed write keep
     every row saved so far and end in one line saying how to resume."""
-    from rich.progress import (BarColumn, MofNCompleteColumn, Progress, TextColumn,
-                               TimeElapsedColumn, TimeRemainingColumn)
-
     successes = done = 0
-    progress = Progress(TextColumn("[bold]trials"), BarColumn(), MofNCompleteColumn(),
-                        TextColumn("success {task.fields[rate]}"), TimeElapsedColumn(),
-                        TextColumn("ETA"), TimeRemainingColumn(), console=console)
+    progress = progress_bar("[bold]trials", "success {task.fields[rate]}")
     in_process = jobs == 1 and isinstance(settings, LocalExecutor)
     with progress, stop_signals(defer=in_process) as check_stop:
         task = progress.add_task("trials", total=len(todo), rate="—")
@@ -391,7 +391,7 @@ def print_summary(summary, figures: list[Path], swept: list[str], folder: Path) 
     console.print(f"results: {folder}  (figures: {', '.join(p.name for p in figures) or 'none'})")
 
 
-TrialsOpt = typer.Option(None, "--trials", help="seeds per grid point (default: preset or 15)")
+TrialsOpt = typer.Option(None, "--trials", help=f"seeds per grid point (default: preset or {DEFAULT_TRIALS})")
 JobsOpt = typer.Option(None, "--jobs", help="local worker processes (default: all cores)")
 ExecutorOpt = typer.Option(None, "--executor",
                            help="local (default) | slurm: the same as the override executor=NAME; "
@@ -537,12 +537,7 @@ def reproduce(paper: str = typer.Argument(..., help="pm-pr | looper | biped"),
 
 def _reproduce_with_progress(repro, jobs: int, executor, command: str) -> None:
     """One progress line per study (or seed) and one overall line with the ETA."""
-    from rich.progress import (BarColumn, MofNCompleteColumn, Progress, TextColumn,
-                               TimeElapsedColumn, TimeRemainingColumn)
-
-    progress = Progress(TextColumn("[bold]{task.description:<14}"), BarColumn(), MofNCompleteColumn(),
-                        TextColumn("success {task.fields[rate]}"), TimeElapsedColumn(),
-                        TextColumn("ETA"), TimeRemainingColumn(), console=console)
+    progress = progress_bar("[bold]{task.description:<14}", "success {task.fields[rate]}")
     counts: dict[str, list[int]] = {}
     in_process = jobs == 1 and isinstance(executor, LocalExecutor)
     with progress, stop_signals(defer=in_process) as check_stop:
@@ -649,14 +644,11 @@ def train(overrides: Optional[list[str]] = OverridesArg, out: Optional[Path] = O
                                                     "out.mp4 or out.gif (needs cpgexp[video])")
           ) -> None:
     """Learning: `robot=looper learner=cpg_actor_critic` or `robot=biped3 learner=nnrl`."""
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
-
     if video is not None:
         check_training_video(video)
     with refusals():
         cfg, module, folder = open_training(list(overrides or []), quick, out)
-    progress = Progress(TextColumn(f"[bold]{cfg.learner.name}"), BarColumn(), MofNCompleteColumn(),
-                        TextColumn("{task.fields[last]}"), TimeRemainingColumn(), console=console)
+    progress = progress_bar(f"[bold]{cfg.learner.name}", "{task.fields[last]}")
     with progress:
         task = progress.add_task("train", total=cfg.learner.episodes, last="")
 

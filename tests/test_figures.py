@@ -73,3 +73,40 @@ def test_paper_sweep_names_gamma_and_explains_the_error_bars(tmp_path, drawn) ->
     assert ax.get_xlabel() == "PM gain γ" and ax.get_ylabel() == "convergence time T [s]"
     assert any("mean ± std" in t.get_text() for t in ax.get_legend().get_texts())
     texts_inside(figure)
+
+
+def looper_training_folder(folder, moving_average_episodes: int):
+    """A `cpgexp train` folder of the looper with synthetic CSVs; its curve also carries a
+    `steps_walked` column, which the biped's curves have."""
+    from cpgexp.config import compose
+
+    folder.mkdir()
+    cfg = compose(["robot=looper", "learner=cpg_actor_critic",
+                   f"learner.moving_average_episodes={moving_average_episodes}"])
+    (folder / "config.yaml").write_text(cfg.to_yaml())
+    episodes = np.arange(1, 11)
+    pd.DataFrame({"episode": episodes, "mean_reward": 0.01 * episodes,
+                  "steps_walked": episodes}).to_csv(folder / "learning_curve.csv", index=False)
+    pd.DataFrame({"phase": ["before", "after"] * 3, "seed": [0, 0, 1, 1, 2, 2],
+                  "time_s": [0.0, 0.0, 1.0, 1.0, 2.0, 2.0], "x1_m": np.linspace(0, 0.5, 6)}
+                 ).to_csv(folder / "evaluation_x1.csv", index=False)
+    return folder
+
+
+def test_a_training_folder_is_drawn_by_the_learner_its_config_names(tmp_path, drawn) -> None:
+    from cpgexp.studies.figures import draw_learner
+
+    paths = draw_learner(looper_training_folder(tmp_path / "run", moving_average_episodes=3))
+    assert [p.name for p in paths] == ["learning_curve.png", "x1_before_after.png"]
+    legend = [t.get_text() for t in drawn[0].axes[0].get_legend().get_texts()]
+    assert "centred 3-episode mean (the paper's line)" in legend  # learner.moving_average_episodes
+
+
+def test_a_training_folder_without_its_config_is_refused(tmp_path) -> None:
+    from cpgexp.results import ResultsError
+    from cpgexp.studies.figures import draw_learner
+
+    folder = looper_training_folder(tmp_path / "run", moving_average_episodes=3)
+    (folder / "config.yaml").unlink()
+    with pytest.raises(ResultsError, match="no config.yaml there"):
+        draw_learner(folder)

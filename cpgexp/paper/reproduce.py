@@ -28,7 +28,7 @@ from cpgexp.executors import run_trials
 from cpgexp.resources import conf_dir
 from cpgexp.results import (FolderLock, ResultsError, check_new_folder, columns_for,
                             complete_trial_keys, git_commit, new_run_dir, read_folder_file)
-from cpgexp.studies.grid import QUICK, expand_preset, trial_key
+from cpgexp.studies.grid import DEFAULT_TRIALS, QUICK, expand_preset, trial_key
 from cpgexp.studies.study import STUDY_FILE, open_study, plan_specs, resume_study, summarise
 
 PAPERS = {"pm-pr": "pm_pr", "looper": "looper", "biped": "biped"}
@@ -153,7 +153,7 @@ def _plan_runs(plan: dict, folder: Path, overrides: list[str], trials: int | Non
             continue
         expanded, preset_trials = expand_preset(base)
         n = trials if trials is not None else (
-            int(plan["quick"].get("trials", 2)) if quick else (preset_trials or 15))
+            int(plan["quick"].get("trials", 2)) if quick else (preset_trials or DEFAULT_TRIALS))
         sub = folder / name
         if (sub / STUDY_FILE).is_file():  # already opened: its own saved plan is the truth
             study = resume_study(sub)
