@@ -8,7 +8,7 @@ def test_default_config_composes():
     assert (cfg.robot.name, cfg.cpg.name, cfg.feedback.name, cfg.scenario.name) == \
         ("quadruped", "so2", "pm", "normal")
     assert cfg.feedback.gain == pytest.approx(0.36)
-    assert cfg.cpg.mi == pytest.approx(0.08)
+    assert cfg.cpg.mi == pytest.approx(0.14)  # conf/cpg/so2.yaml
 
 
 def test_key_depends_on_seed_and_values():
