@@ -299,6 +299,10 @@ class SimConfig:
     release_jitter_m: float = 0.01    # extra drop height, uniform in [0, this]
     release_tilt_deg: float = 1.0     # std of the release roll, pitch and yaw
     contact_jitter: float = 0.05      # relative std of each foot's friction and pad stiffness
+    # the servo's inner speed loop: the rate, 1/s, at which it removes the joint's speed error
+    # (capped at one physics step). A fixed rate keeps the servo, and the results, independent
+    # of the physics rate; PyBullet's bare motor removes it within one step (docs/engines.md)
+    servo_speed_rate_per_s: float = 240.0
 
     def __post_init__(self) -> None:
         check_range(self, "control_hz", 1.0, 1000.0)
@@ -311,22 +315,15 @@ class SimConfig:
         check_range(self, "release_jitter_m", 0.0, 0.1)
         check_range(self, "release_tilt_deg", 0.0, 10.0)
         check_range(self, "contact_jitter", 0.0, 0.2)
+        check_range(self, "servo_speed_rate_per_s", 0.0, 1e5, low_open=True)
 
 
 @dataclass
 class MujocoSimConfig(SimConfig):
-    """SimConfig for MuJoCo, plus how PyBullet's velocity-constraint servo is emulated
-    (docs/engines.md): the rate, in 1/s, at which the servo removes the joint's speed error.
-    PyBullet's motor removes it within one step, 240/s at 240 Hz; a fixed rate keeps MuJoCo's
-    results independent of the physics rate (capped at one step)."""
+    """SimConfig for MuJoCo (docs/engines.md)."""
 
     name: str = "mujoco"
-    servo_speed_rate_per_s: float = 240.0
     foot_contacts_only: bool = True  # only the feet touch the floor (as measured in PyBullet)
-
-    def __post_init__(self) -> None:
-        super().__post_init__()
-        check_range(self, "servo_speed_rate_per_s", 0.0, 1e5, low_open=True)
 
 
 @dataclass

@@ -113,7 +113,7 @@ def test_engine_specific_keys_are_validated():
     with pytest.raises(ConfigError, match="servo_speed_rate_per_s"):
         compose(["sim=mujoco", "sim.servo_speed_rate_per_s=0"])
     with pytest.raises(ConfigError, match="servo_speed_rate_per_s"):
-        compose(["sim.servo_speed_rate_per_s=240"])  # not a PyBullet setting
+        compose(["sim.servo_speed_rate_per_s=0"])  # both engines' servo speed loop
 
 
 @pytest.mark.parametrize("args", [

@@ -138,12 +138,15 @@ class QuadrupedWorld:
         self._joint_states = c.getJointStates
         self._base_pose = c.getBasePositionAndOrientation
         self._euler = c.getEulerFromQuaternion
-        # PyBullet's positionGain corrects that fraction of the position error per physics
-        # step: scale it by the step so the servo's stiffness is a property of the servo,
-        # not of the time step (doubling the physics rate would otherwise stiffen it)
-        position_gain = robot.servo_gain_per_s / (sim.control_hz * sim.physics_substeps)
-        self._gains = ([position_gain] * len(self.joint_list),
-                       [robot.velocity_gain] * len(self.joint_list))
+        # PyBullet's motor sets the joint speed to kp·(q* − q)/dt + q̇ − kd·q̇ within one step.
+        # Scaling kp by dt makes the position loop a property of the servo (servo_gain_per_s);
+        # scaling both by blend = min(1, rate·dt) makes the speed loop one too: the speed then
+        # moves a fraction blend per step toward gain·(q* − q) − kd·q̇, i.e. at
+        # sim.servo_speed_rate_per_s, not at the physics rate (blend = 1, unchanged, at 240 Hz)
+        dt = 1.0 / (sim.control_hz * sim.physics_substeps)
+        blend = min(1.0, sim.servo_speed_rate_per_s * dt)
+        self._gains = ([blend * robot.servo_gain_per_s * dt] * len(self.joint_list),
+                       [blend * robot.velocity_gain] * len(self.joint_list))
 
     @property
     def total_mass(self) -> float:
