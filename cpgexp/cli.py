@@ -525,16 +525,22 @@ def reproduce(paper: str = typer.Argument(..., help="pm-pr | looper | biped"),
                    *(["--claims", str(claims)] if claims else [])]
         command = shlex.join(["cpgexp", "reproduce", paper, *options, *overrides,
                               *executor_overrides])
-        _reproduce_with_progress(repro, jobs, settings, command)
+        failed = _reproduce_with_progress(repro, jobs, settings, command)
     finally:
         repro.close()
     with refusals():
         path, results = write_report(repro.folder, claims)
     print_verdicts(results, path)
+    if failed:  # the report judged what exists; a failed seed is trained again on --resume
+        errors.print(f"{len(failed)} run(s) failed: " + ", ".join(
+            f"{name} (see {repro.folder / f'{name}.log'})" for name in failed)
+            + f"; retry them with `cpgexp reproduce {repro.paper} --resume {repro.folder}`")
+        raise typer.Exit(1)
 
 
-def _reproduce_with_progress(repro, jobs: int, executor, command: str) -> None:
-    """One progress line per study (or seed) and one overall line with the ETA."""
+def _reproduce_with_progress(repro, jobs: int, executor, command: str) -> list[str]:
+    """One progress line per study (or seed) and one overall line with the ETA; returns the
+    learner seeds whose training failed."""
     from rich.progress import (BarColumn, MofNCompleteColumn, Progress, TextColumn,
                                TimeElapsedColumn, TimeRemainingColumn)
 
@@ -542,6 +548,7 @@ def _reproduce_with_progress(repro, jobs: int, executor, command: str) -> None:
                         TextColumn("success {task.fields[rate]}"), TimeElapsedColumn(),
                         TextColumn("ETA"), TimeRemainingColumn(), console=console)
     counts: dict[str, list[int]] = {}
+    failed: list[str] = []
     in_process = jobs == 1 and isinstance(executor, LocalExecutor)
     with progress, stop_signals(defer=in_process) as check_stop:
         tasks = {r.name: progress.add_task(r.name, total=r.total, completed=r.done, rate="—")
@@ -549,6 +556,8 @@ def _reproduce_with_progress(repro, jobs: int, executor, command: str) -> None:
         overall = progress.add_task("overall", total=sum(r.pending for r in repro.runs), rate="—")
         try:
             for name, row in repro.run(jobs, executor, command):
+                if row.get("returncode", 0) != 0:
+                    failed.append(name)
                 seen = counts.setdefault(name, [0, 0])
                 seen[0] += bool(row.get("success"))
                 seen[1] += 1
@@ -567,6 +576,7 @@ def _reproduce_with_progress(repro, jobs: int, executor, command: str) -> None:
             progress.stop()
             fail(f"{exc if isinstance(exc, ResultsError) else exc.strerror}; every finished row "
                  f"is saved; continue with `cpgexp reproduce {repro.paper} --resume {repro.folder}`")
+    return failed
 
 
 @app.command()

@@ -105,3 +105,20 @@ def test_misuse_is_refused_before_anything_is_written(tmp_path):
         assert "Traceback" not in result.output and not out.exists()
     result = runner.invoke(app, ["reproduce", "pm-pr", "--resume", str(tmp_path)])
     assert result.exit_code == 2 and "no reproduce.yaml there" in result.output
+
+
+def test_a_failed_training_seed_is_named_and_the_command_fails(tmp_path, monkeypatch):
+    """A seed whose training exits non-zero is not silently judged as "no rows": the command
+    names its log and exits 1 after writing the report of what exists."""
+    from cpgexp import reproduce
+
+    def crashed(spec: dict) -> dict:
+        return {"name": spec["name"], "returncode": 1, "success": False}
+
+    monkeypatch.setattr(reproduce, "train_seed", crashed)
+    out = tmp_path / "biped"
+    result = runner.invoke(app, ["reproduce", "biped", "--quick", "--jobs", "1", "--out", str(out)])
+    assert result.exit_code == 1, result.output
+    flat = result.output.replace("\n", "")  # rich wraps long lines
+    assert "5 run(s) failed" in flat and "learn-seed0.log" in flat
+    assert (out / "report.md").is_file()
