@@ -80,13 +80,14 @@ def looper_training_folder(folder, moving_average_episodes: int):
     `steps_walked` column, which the biped's curves have."""
     from cpgexp.config import compose
 
-    folder.mkdir()
+    folder.mkdir(parents=True)
     cfg = compose(["robot=looper", "learner=cpg_actor_critic",
                    f"learner.moving_average_episodes={moving_average_episodes}"])
     (folder / "config.yaml").write_text(cfg.to_yaml())
     episodes = np.arange(1, 11)
-    pd.DataFrame({"episode": episodes, "mean_reward": 0.01 * episodes,
-                  "steps_walked": episodes}).to_csv(folder / "learning_curve.csv", index=False)
+    pd.DataFrame({"episode": episodes, "mean_reward": 0.01 * episodes, "distance_m": episodes,
+                  "theta_dw": 0.1 / episodes, "steps_walked": episodes}
+                 ).to_csv(folder / "learning_curve.csv", index=False)
     pd.DataFrame({"phase": ["before", "after"] * 3, "seed": [0, 0, 1, 1, 2, 2],
                   "time_s": [0.0, 0.0, 1.0, 1.0, 2.0, 2.0], "x1_m": np.linspace(0, 0.5, 6)}
                  ).to_csv(folder / "evaluation_x1.csv", index=False)
@@ -110,3 +111,21 @@ def test_a_training_folder_without_its_config_is_refused(tmp_path) -> None:
     (folder / "config.yaml").unlink()
     with pytest.raises(ResultsError, match="no config.yaml there"):
         draw_learner(folder)
+
+
+def test_a_seeds_folder_takes_the_learner_from_its_runs_and_refuses_a_mix(tmp_path, drawn) -> None:
+    from cpgexp.config import compose
+    from cpgexp.results import ResultsError
+    from cpgexp.studies.figures import draw_learner_seeds
+
+    looper_training_folder(tmp_path / "seeds" / "seed0", moving_average_episodes=3)
+    trimmed = looper_training_folder(tmp_path / "seeds" / "seed1", moving_average_episodes=3)
+    (trimmed / "config.yaml").unlink()  # a copy that kept only its CSVs: its curve says which
+    (path,) = draw_learner_seeds(tmp_path / "seeds")
+    assert path.name == "seeds_curves.png"
+    assert [ax.get_ylabel() for ax in drawn[0].axes] == [
+        "average reward (m/s)", "distance per episode (m)", "‖Δθ‖ per episode"]
+    biped = looper_training_folder(tmp_path / "seeds" / "seed2", moving_average_episodes=3)
+    (biped / "config.yaml").write_text(compose(["robot=biped3", "learner=nnrl"]).to_yaml())
+    with pytest.raises(ResultsError, match="mixes runs of different learners"):
+        draw_learner_seeds(tmp_path / "seeds")

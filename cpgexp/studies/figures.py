@@ -109,14 +109,32 @@ def learner_seed_table(folder: Path) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+SEED_PANELS = {"nnrl": biped3_figures.SEED_PANELS, "cpg_actor_critic": looper_figures.SEED_PANELS}
+
+
+def seed_run_learner(run: Path, curve: pd.DataFrame) -> str:
+    """The learner of one run of a seeds folder: the one its config.yaml names; a run kept
+    without its config (the trimmed copies under docs/data hold only the CSVs and
+    summary.json) is the learner whose seed-curve columns its curve has, which for the two
+    learners' curves is never both."""
+    if (run / "config.yaml").is_file():
+        return training_config(run).learner.name
+    fits = [name for name, panels in SEED_PANELS.items()
+            if all(column in curve for column, _ in panels)]
+    if len(fits) != 1:
+        raise ResultsError(f"{run}: no config.yaml naming its learner, and its learning curve "
+                           f"fits {fits or 'no learner'}; valid: a `cpgexp train` folder")
+    return fits[0]
+
+
 def draw_learner_seeds(folder: Path, out: Path | None = None) -> list[Path]:
     """Learning curves over the learner seeds of a folder of `cpgexp train` runs (one
-    subfolder each, all of one learner, as their configs say): every seed's raw curve, their
-    median, and the weight-change norms. Also writes seeds_summary.csv (learner_seed_table)
-    next to them."""
+    subfolder each, all of one learner): every seed's raw curve, their median, and the
+    weight-change norms. Also writes seeds_summary.csv (learner_seed_table) next to them."""
     folder = Path(folder)
     runs = sorted(p.parent for p in folder.glob("*/learning_curve.csv"))
-    kinds = {run.name: training_config(run).learner.name for run in runs}
+    curves = {run.name: pd.read_csv(run / "learning_curve.csv") for run in runs}
+    kinds = {run.name: seed_run_learner(run, curves[run.name]) for run in runs}
     if len(set(kinds.values())) > 1:
         raise ResultsError(f"{folder} mixes runs of different learners ({kinds}); "
                            "valid: a folder of runs of one learner")
@@ -125,7 +143,6 @@ def draw_learner_seeds(folder: Path, out: Path | None = None) -> list[Path]:
         table.to_csv(folder / "seeds_summary.csv", index=False)
     out = Path(out) if out is not None else folder / "figures"
     out.mkdir(parents=True, exist_ok=True)
-    curves = {run.name: pd.read_csv(run / "learning_curve.csv") for run in runs}
-    panels = (biped3_figures if next(iter(kinds.values())) == "nnrl" else looper_figures).SEED_PANELS
-    return [seed_curves_figure(curves, panels, f"{folder.name}: {len(curves)} learner seeds (raw curves)",
+    return [seed_curves_figure(curves, SEED_PANELS[next(iter(kinds.values()))],
+                               f"{folder.name}: {len(curves)} learner seeds (raw curves)",
                                out / f"{folder.name}_curves.png")]
