@@ -319,6 +319,54 @@ def robustness(overrides: Optional[list[str]] = OverridesArg, trials: Optional[i
 
 
 @app.command()
+def tune(overrides: Optional[list[str]] = OverridesArg,
+         evaluations: Optional[int] = typer.Option(None, "--evaluations",
+                                                   help="points to evaluate (default 60; on "
+                                                        "--resume: the saved number)"),
+         objective: str = typer.Option("pm_pr", "--objective",
+                                       help="conf/tune/NAME or a .yaml file: cells and target"),
+         sampler_seed: int = typer.Option(0, "--sampler-seed", help="seed of the TPE sampler"),
+         jobs: Optional[int] = JobsOpt, executor: str = ExecutorOpt,
+         out: Optional[Path] = OutOpt, resume: Optional[Path] = ResumeOpt,
+         quick: bool = QuickOpt) -> None:
+    """Optuna search of free parameters (key=interval(a,b), choice(a,b,...)) for a point where
+    every cell of the objective reaches its target; the best point, its region, importances
+    and figures (docs/tune.md)."""
+    from cpgexp.studies.tune import open_tune, resume_tune
+
+    with refusals():
+        jobs = check_workers(jobs, executor)
+        if resume is not None and (overrides or quick):
+            fail(f"--resume {resume} continues the tune as it was started; drop the overrides "
+                 "and --quick")
+        session = (resume_tune(resume, evaluations) if resume is not None else
+                   open_tune(list(overrides or []), objective, evaluations or 60, sampler_seed,
+                             out, quick))
+
+    def shown(e: dict) -> None:
+        cells = " ".join(f"{name} {n}" for name, n in e["successes"].items())
+        console.print(f"#{e['number']:>3} {e['state']:<8} {' '.join(e['overrides'])}  "
+                      f"score {_fmt(e['score'])}  [{cells}]", highlight=False, markup=False)
+
+    try:
+        console.print(f"tune: {session.plan.evaluations} evaluations x "
+                      f"{len(session.plan.objective.cells)} cells x {session.plan.objective.trials}"
+                      f" trials, {jobs} {executor} worker(s) -> {session.folder}")
+        session.run(jobs=jobs, executor=executor, on_evaluation=shown)
+        summary, figures = summarise(session.folder)
+    except KeyboardInterrupt:
+        errors.print(f"interrupted: every finished row is saved; continue with "
+                     f"`cpgexp tune --resume {session.folder}`")
+        raise typer.Exit(130)
+    finally:
+        session.close()
+    if (session.folder / "tune_result.yaml").is_file():
+        console.print((session.folder / "tune_result.yaml").read_text(), highlight=False,
+                      markup=False)
+    console.print(f"results: {session.folder}  (figures: {', '.join(p.name for p in figures)})")
+
+
+@app.command()
 def report(folder: Path = typer.Argument(..., help="a results folder of sweep/compare-pm-pr/"
                                          "reproduce/train, or a folder of train runs (one per "
                                          "learner seed)"),

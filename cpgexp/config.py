@@ -149,8 +149,9 @@ def from_dict(data: dict[str, Any]) -> ExperimentConfig:
     return ExperimentConfig(metrics=metrics, seed=seed, **parts)
 
 
-def compose(overrides: list[str] | tuple[str, ...] = ()) -> ExperimentConfig:
-    """conf/config.yaml + Hydra overrides -> validated ExperimentConfig."""
+def compose_node(overrides: list[str] | tuple[str, ...] = ()) -> DictConfig:
+    """conf/config.yaml + Hydra overrides, interpolations unresolved and not yet validated
+    (a caller may set values on it, as `cpgexp tune` does per point, then `resolved` it)."""
     from hydra import compose as hydra_compose
     from hydra import initialize_config_dir
     from hydra.errors import HydraException
@@ -159,7 +160,20 @@ def compose(overrides: list[str] | tuple[str, ...] = ()) -> ExperimentConfig:
     register_schemas()
     try:
         with initialize_config_dir(config_dir=str(conf_dir()), version_base="1.3"):
-            raw = hydra_compose(config_name="config", overrides=list(overrides))
+            return hydra_compose(config_name="config", overrides=list(overrides))
     except (HydraException, OmegaError) as exc:
         raise ConfigError(_one_line(exc)) from None
-    return from_dict(OmegaConf.to_container(raw, resolve=True))
+
+
+def resolved(node: DictConfig) -> ExperimentConfig:
+    """A composed node, interpolations resolved, as a validated ExperimentConfig."""
+    try:
+        data = OmegaConf.to_container(node, resolve=True)
+    except OmegaConfBaseException as exc:
+        raise ConfigError(_one_line(exc)) from None
+    return from_dict(data)
+
+
+def compose(overrides: list[str] | tuple[str, ...] = ()) -> ExperimentConfig:
+    """conf/config.yaml + Hydra overrides -> validated ExperimentConfig."""
+    return resolved(compose_node(overrides))

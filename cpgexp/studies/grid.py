@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import itertools
 from dataclasses import dataclass, field
+from typing import Any
 
 from omegaconf import OmegaConf
 
@@ -33,18 +34,27 @@ class TrialSpec:
                 "commit": self.commit}
 
 
-def parse_grid(overrides: list[str]) -> tuple[list[str], list[str], list[list[str]]]:
-    """Split overrides into fixed ones and sweeps: (fixed, swept_keys, values per key)."""
+def parse_overrides(overrides: list[str]) -> list[tuple[str, Any]]:
+    """Each override with its parse by Hydra's grammar; a malformed one is a ConfigError."""
     from hydra.core.override_parser.overrides_parser import OverridesParser
     from hydra.errors import HydraException
 
     parser = OverridesParser.create()
-    fixed, keys, values = [], [], []
+    parsed = []
     for text in overrides:
         try:
-            override = parser.parse_override(text)
+            parsed.append((text, parser.parse_override(text)))
         except HydraException as exc:
             raise ConfigError(f"malformed override {text!r}: {' '.join(str(exc).split())}") from None
+    return parsed
+
+
+def parse_grid(overrides: list[str]) -> tuple[list[str], list[str], list[list[str]]]:
+    """Split overrides into fixed ones and sweeps: (fixed, swept_keys, values per key)."""
+    from hydra.errors import HydraException
+
+    fixed, keys, values = [], [], []
+    for text, override in parse_overrides(overrides):
         if override.is_sweep_override():
             if override.is_discrete_sweep() is False and not override.is_range_sweep():
                 raise ConfigError(f"{text!r}: only comma lists and range() sweeps are supported")

@@ -194,10 +194,15 @@ def summarise(folder: Path, swept: list[str] | None = None) -> tuple[pd.DataFram
     summary = summary_table(trials, swept)
     summary.to_csv(folder / "summary.csv", index=False)
     figures = draw_study(folder)
-    if (folder / STUDY_FILE).is_file() and read_study_file(folder)["command"] == "robustness":
+    command = read_study_file(folder)["command"] if (folder / STUDY_FILE).is_file() else ""
+    if command == "robustness":
         from cpgexp.studies.robustness import write_robustness
 
         figures += write_robustness(folder, trials, swept)
+    if command == "tune":
+        from cpgexp.studies.tune import write_tune_results
+
+        figures += write_tune_results(folder)[1]
     return summary, figures
 
 

@@ -1,0 +1,131 @@
+"""What a tune found, from its Optuna study alone: the evaluations table, the best point, the
+region where the target holds, parameter importances, and the files and figures of them."""
+
+from __future__ import annotations
+
+import math
+import shlex
+import warnings
+from pathlib import Path
+
+import pandas as pd
+from omegaconf import OmegaConf
+
+from cpgexp.studies.tune_space import Objective, Param
+
+EVALUATIONS_FILE = "evaluations.csv"
+RESULT_FILE = "tune_result.yaml"
+
+
+def evaluations_table(study, params: list[Param], objective: Objective) -> pd.DataFrame:
+    """One row per finished evaluation (complete or pruned), in the order they ran. `score` is
+    the objective for complete ones and, for pruned ones, the best worst-cell rate that was
+    still reachable when they stopped (an upper bound)."""
+    from cpgexp.studies.tune import finished_states
+
+    rows = []
+    for index, trial in enumerate(study.get_trials(deepcopy=False, states=finished_states())):
+        attrs = trial.user_attrs.get("outcome", {})
+        row = {"evaluation": index, "optuna_trial": trial.number, "state": trial.state.name.lower()}
+        row.update({p.key: p.value(trial.params[p.key]) for p in params})
+        row.update({"score": trial.value, "worst": attrs.get("worst", math.nan),
+                    "margin": attrs.get("margin", math.nan), "trot": attrs.get("trot", math.nan),
+                    "target_met": bool(attrs.get("target_met", False))})
+        successes, ran = attrs.get("successes", {}), attrs.get("ran", {})
+        for name, _ in objective.cells:
+            row[f"successes:{name}"] = successes.get(name, math.nan)
+            row[f"ran:{name}"] = ran.get(name, 0)
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def region(table: pd.DataFrame, params: list[Param]) -> dict:
+    """The box enclosing every evaluated point where the target holds, its centre (median;
+    the mode for a choice), and how many evaluated points inside it missed the target (0:
+    no counter-example found inside the box; not every point in it was tried)."""
+    met = table[table["target_met"]] if len(table) else table
+    if met.empty:
+        return {"points": 0}
+    bounds, centre = {}, {}
+    for p in params:
+        values = met[p.key]
+        if p.kind == "choice":
+            bounds[p.key] = sorted(values.unique().tolist(), key=repr)
+            centre[p.key] = values.mode().iloc[0]
+        else:
+            bounds[p.key] = [float(values.min()), float(values.max())]
+            centre[p.key] = p.value(float(values.median()))
+    inside = pd.Series(True, index=table.index)
+    for p in params:
+        allowed = bounds[p.key]
+        inside &= (table[p.key].isin(allowed) if p.kind == "choice"
+                   else table[p.key].between(*allowed))
+    return {"points": int(len(met)), "bounds": bounds, "centre": centre,
+            "missed_inside": int((inside & ~table["target_met"]).sum())}
+
+
+def importances(table: pd.DataFrame, params: list[Param]) -> dict[str, float]:
+    """PED-ANOVA importances of the free parameters for the score (pruned evaluations count with
+    their bound); empty when the scores do not vary."""
+    import optuna
+
+    if len(params) == 1:
+        return {params[0].key: 1.0}
+    if len(table) < 3 or table["score"].nunique() < 2:
+        return {}
+    distributions = {p.key: p.distribution() for p in params}
+    study = optuna.create_study(direction="maximize")
+    study.add_trials([optuna.trial.create_trial(
+        params={p.key: row[p.key] for p in params}, distributions=distributions,
+        value=float(row["score"])) for _, row in table.iterrows()])
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
+        found = optuna.importance.get_param_importances(
+            study, evaluator=optuna.importance.PedAnovaImportanceEvaluator())
+    return {key: float(value) for key, value in found.items()}
+
+
+def best_row(table: pd.DataFrame) -> pd.Series | None:
+    """The highest-scoring point where the target holds, else the highest-scoring point."""
+    if table.empty:
+        return None
+    met = table[table["target_met"]]
+    pool = met if len(met) else table
+    return pool.loc[pool["score"].astype(float).idxmax()]
+
+
+def reproduce_lines(point: list[str], fixed: list[str], objective: Objective) -> list[str]:
+    """One `cpgexp sweep` line per mechanism that re-runs every cell of a point."""
+    situations = ",".join(objective.situations)
+    return [shlex.join(["cpgexp", "sweep", *fixed, *overrides, f"scenario={situations}", *point,
+                        "--trials", str(objective.trials)])
+            for overrides in objective.mechanisms.values()]
+
+
+def write_results(folder: Path, study, params: list[Param], fixed: list[str],
+                  objective: Objective) -> tuple[dict, list[Path]]:
+    """evaluations.csv, tune_result.yaml and the figures of a tune folder."""
+    from cpgexp.studies.tune_figures import draw_tune
+
+    table = evaluations_table(study, params, objective)
+    table.to_csv(folder / EVALUATIONS_FILE, index=False)
+    best = best_row(table)
+    result: dict = {"evaluations": int(len(table)),
+                    "complete": int((table["state"] == "complete").sum()) if len(table) else 0,
+                    "target": f"every cell >= {objective.target_successes}/{objective.trials} "
+                              f"({objective.success_column})",
+                    "region": region(table, params), "importances": importances(table, params)}
+    if best is not None:
+        point = [p.override(best[p.key]) for p in params]
+        result["best"] = {"evaluation": int(best["evaluation"]), "state": best["state"],
+                          "target_met": bool(best["target_met"]), "score": float(best["score"]),
+                          "successes": {name: _count(best[f"successes:{name}"])
+                                        for name, _ in objective.cells},
+                          "overrides": " ".join(fixed + point),
+                          "reproduce": reproduce_lines(point, fixed, objective)}
+    (folder / RESULT_FILE).write_text(OmegaConf.to_yaml(OmegaConf.create(result)))
+    return result, draw_tune(folder, table, params, objective, result)
+
+
+def _count(value: object) -> int | None:
+    return None if pd.isna(value) else int(value)
