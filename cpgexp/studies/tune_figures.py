@@ -77,7 +77,8 @@ def pair_figure(table: pd.DataFrame, px: Param, py: Param, objective: Objective,
     panels = [("worst cell", None)] + [(name, name) for name, _ in objective.cells]
     cols = min(len(panels), 5)
     rows = -(-len(panels) // cols)
-    fig, axes = plt.subplots(rows, cols, figsize=(3.0 * cols, 2.8 * rows), squeeze=False)
+    fig, axes = plt.subplots(rows, cols, figsize=(3.0 * cols, 2.9 * rows), squeeze=False,
+                             sharex=True, sharey=True, layout="constrained")
     x, xl = _axis(table, px)
     y, yl = _axis(table, py)
     cells = np.column_stack([_cell_rate(table, name, objective.trials) for name, _ in objective.cells])
@@ -98,14 +99,30 @@ def pair_figure(table: pd.DataFrame, px: Param, py: Param, objective: Objective,
             by, _ = _axis(point, py)
             ax.plot(bx, by, "*", color="C3", ms=12)
         ax.set_title(title, fontsize=9)
+    for ax in axes[-1]:
         _label(ax, px, xl, "x")
+    for ax in axes[:, 0]:
         _label(ax, py, yl, "y")
+    _span(axes[0][0], px, "x")
+    _span(axes[0][0], py, "y")
     for ax in list(axes.flat)[len(panels):]:
         ax.axis("off")
     fig.colorbar(image, ax=axes, shrink=0.8, label="success rate")
     fig.savefig(path, dpi=120)
     plt.close(fig)
     return path
+
+
+def _span(ax, param: Param, which: str) -> None:
+    """The axis shows the whole searched range, so the unexplored part is visible."""
+    if param.kind == "choice":
+        limits = (-0.5, len(param.choices) - 0.5)
+    elif param.log:
+        limits = (param.low / 1.1, param.high * 1.1)
+    else:
+        pad = 0.04 * (param.high - param.low)
+        limits = (param.low - pad, param.high + pad)
+    getattr(ax, f"set_{which}lim")(*limits)
 
 
 def _cell_rate(table: pd.DataFrame, cell: str, trials: int) -> np.ndarray:
