@@ -345,7 +345,10 @@ def tune(overrides: Optional[list[str]] = OverridesArg,
                    open_tune(list(overrides or []), objective, evaluations or 60, sampler_seed,
                              out, quick))
 
+    rows = [0]
+
     def shown(e: dict) -> None:
+        rows[0] = 0
         cells = " ".join(f"{name} {n}" for name, n in e["successes"].items())
         console.print(f"#{e['number']:>3} {e['state']:<8} {' '.join(e['overrides'])}  "
                       f"score {_fmt(e['score'])}  [{cells}]", highlight=False, markup=False)
@@ -354,7 +357,13 @@ def tune(overrides: Optional[list[str]] = OverridesArg,
         console.print(f"tune: {session.plan.evaluations} evaluations x "
                       f"{len(session.plan.objective.cells)} cells x {session.plan.objective.trials}"
                       f" trials, {jobs} {executor} worker(s) -> {session.folder}")
-        session.run(jobs=jobs, executor=executor, on_evaluation=shown)
+        with console.status("tune") as status:
+            def counted(row: dict) -> None:
+                rows[0] += 1
+                status.update(f"tune: {rows[0]} new trials in this evaluation "
+                              f"(last: {row['feedback']} {row['scenario']} success={row['success']})")
+
+            session.run(jobs=jobs, executor=executor, on_row=counted, on_evaluation=shown)
         summary, figures = summarise(session.folder)
     except KeyboardInterrupt:
         errors.print(f"interrupted: every finished row is saved; continue with "

@@ -15,7 +15,9 @@ from typer.testing import CliRunner
 
 from cpgexp.config import ConfigError
 from cpgexp.studies.grid import TrialSpec, trial_key
-from cpgexp.studies.tune import open_tune, resume_tune, write_tune_results
+from cpgexp.studies.study import report as report_study
+from cpgexp.studies.tune import open_tune, resume_tune
+from cpgexp.studies.tune_report import write_tune_results
 from cpgexp.studies.tune_space import parse_space
 
 SPACE = ["cpg.mi=interval(0.08,0.2)", "robot.lift_m=interval(0.004,0.015)"]
@@ -34,14 +36,15 @@ CALLS: list[str] = []
 
 def synthetic_row(spec: dict) -> dict:
     """A trial's row from the surface: success with p = 0.97 inside the cell's band, 0.15
-    outside, drawn from the trial's own key (so a seed reproduces its row)."""
+    outside, drawn from the seed, the cell and the point only (not the rest of the config)."""
     config = spec["config"]
     key = trial_key(TrialSpec(config, spec["study"]))
     CALLS.append(key)
     value = {"mi": config["cpg"]["mi"], "lift": config["robot"]["lift_m"]}
     band = BANDS[(config["feedback"]["name"], config["scenario"]["name"])]
     inside = all(lo <= value[k] <= hi for k, (lo, hi) in band.items())
-    rng = np.random.default_rng(int(key, 16))
+    cell = list(BANDS).index((config["feedback"]["name"], config["scenario"]["name"]))
+    rng = np.random.default_rng([config["seed"], cell, round(value["mi"] * 1e6), round(value["lift"] * 1e7)])
     success = bool(rng.random() < (0.97 if inside else 0.15))
     return {"study": spec["study"], "trial_key": key, "seed": config["seed"],
             "feedback": config["feedback"]["name"], "scenario": config["scenario"]["name"],
@@ -81,6 +84,10 @@ def test_known_region_found_within_30_evaluations(tmp_path):
     assert (folder / "figures" / "tune_history.png").is_file()
     assert (folder / "figures" / "tune_success_cpg_mi_robot_lift_m.png").is_file()
     assert "cpg.mi=" in best["overrides"] and len(best["reproduce"]) == 2
+    (folder / "figures" / "tune_history.png").unlink()
+    summary, figures, swept = report_study(folder)  # `cpgexp report` redraws it from the folder
+    assert swept == list(REGION) and (folder / "figures" / "tune_history.png") in figures
+    assert set(summary["cpg.mi"]) == set(pd.read_csv(folder / "evaluations.csv")["cpg.mi"])
 
 
 def test_same_seed_same_points_with_one_and_two_jobs(tmp_path):
@@ -118,7 +125,7 @@ def test_resume_after_kill_adds_no_duplicate_evaluation(tmp_path):
         session.close()
     import optuna
 
-    from cpgexp.studies.tune import DB_FILE, STUDY_NAME
+    from cpgexp.studies.tune_space import DB_FILE, STUDY_NAME
 
     states = [t.state.name for t in optuna.load_study(
         study_name=STUDY_NAME, storage=f"sqlite:///{tmp_path / 'k' / DB_FILE}").trials]
@@ -166,7 +173,8 @@ def test_point_config_is_the_composed_config(tmp_path):
     """The per-point shortcut (a cell composed once, values set, not re-validated) gives the
     config, and so the trial key, that composing the point's overrides gives."""
     from cpgexp.config import compose
-    from cpgexp.studies.tune import Cells, make_plan
+    from cpgexp.studies.tune import Cells
+    from cpgexp.studies.tune_space import make_plan
 
     plan = make_plan(SPACE + ["robot.front_knee_gain=interval(-0.2,-0.05)"], OBJECTIVE, 5, 0)
     cells = Cells(plan)

@@ -200,7 +200,7 @@ def summarise(folder: Path, swept: list[str] | None = None) -> tuple[pd.DataFram
 
         figures += write_robustness(folder, trials, swept)
     if command == "tune":
-        from cpgexp.studies.tune import write_tune_results
+        from cpgexp.studies.tune_report import write_tune_results
 
         figures += write_tune_results(folder)[1]
     return summary, figures

@@ -30,15 +30,14 @@ from cpgexp.config import ConfigError, compose, compose_node, config_key, resolv
 from cpgexp.executors import run_local, run_submitit
 from cpgexp.metrics import GUARD_OFFSET
 from cpgexp.results import (FolderLock, ResultsError, TrialTable, check_new_folder, columns_for,
-                            complete_trial_keys, git_commit, new_run_dir, read_folder_file)
+                            complete_trial_keys, git_commit, new_run_dir)
 from cpgexp.schema import SCHEMAS
-from cpgexp.studies.grid import QUICK, TrialSpec, trial_key
+from cpgexp.studies.grid import TrialSpec, trial_key
 from cpgexp.studies.study import STUDY_FILE, check_robot_files, check_trial_robot, run_spec
-from cpgexp.studies.tune_space import Objective, Param, check_free_keys, load_objective, parse_space
+from cpgexp.studies.tune_report import finished_states
+from cpgexp.studies.tune_space import (DB_FILE, STUDY_NAME, TUNE_FILE, Objective, Plan, make_plan,
+                                       read_plan, storage_url)
 
-TUNE_FILE = "tune.yaml"
-DB_FILE = "tune.db"
-STUDY_NAME = "cpgexp-tune"
 COMMAND = "tune"
 
 
@@ -101,46 +100,6 @@ class Tally:
         return {"worst": worst, "margin": margin, "trot": trot, "score": worst + secondary / (n + 1)}
 
 
-@dataclass
-class Plan:
-    """Everything a tune needs to start or resume: saved as tune.yaml."""
-
-    fixed: list[str]
-    free: list[str]
-    objective: Objective
-    evaluations: int
-    seed: int
-
-    @property
-    def params(self) -> list[Param]:
-        return parse_space(self.free)[1]
-
-    def to_dict(self) -> dict:
-        return {"fixed": self.fixed, "free": self.free, "objective": self.objective.to_dict(),
-                "evaluations": self.evaluations, "seed": self.seed}
-
-
-def make_plan(overrides: list[str], objective: str | dict, evaluations: int, seed: int,
-              quick: bool = False) -> Plan:
-    """A validated plan: free ranges, fixed overrides and every cell checked by composing."""
-    if evaluations < 1:
-        raise ConfigError(f"--evaluations {evaluations}: must be at least 1")
-    fixed, params = parse_space(list(overrides))
-    fixed = (QUICK if quick else []) + fixed
-    goal = load_objective(objective)
-    check_free_keys(params, goal)
-    free = [o for o in overrides if o not in fixed]
-    return Plan(fixed, free, goal, evaluations, seed)
-
-
-def read_plan(folder: Path) -> Plan:
-    def parse(meta: dict) -> Plan:
-        return Plan(list(meta["fixed"]), list(meta["free"]), load_objective(meta["objective"]),
-                    int(meta["evaluations"]), int(meta["seed"]))
-
-    return read_folder_file(folder, TUNE_FILE, "tune", parse)
-
-
 def sampler(seed: int, done: int, startup: int):
     """TPE seeded from (seed, evaluations done): the next point depends only on the history."""
     import optuna
@@ -150,12 +109,6 @@ def sampler(seed: int, done: int, startup: int):
         warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
         return optuna.samplers.TPESampler(seed=state, multivariate=True, n_startup_trials=startup,
                                           constant_liar=False)
-
-
-def finished_states():
-    from optuna.trial import TrialState
-
-    return (TrialState.COMPLETE, TrialState.PRUNED)
 
 
 @dataclass
@@ -238,16 +191,13 @@ class Tune:
     def columns(self) -> list[str]:
         return columns_for([p.key for p in self.plan.params])
 
-    def storage(self) -> str:
-        return f"sqlite:///{(self.folder / DB_FILE).resolve()}"
-
     def study(self):
         import optuna
 
         optuna.logging.set_verbosity(optuna.logging.WARNING)
         pruner = optuna.pruners.ThresholdPruner(
             lower=self.plan.objective.target_successes / self.plan.objective.trials)
-        return optuna.create_study(storage=self.storage(), study_name=STUDY_NAME,
+        return optuna.create_study(storage=storage_url(self.folder), study_name=STUDY_NAME,
                                    direction="maximize", pruner=pruner, load_if_exists=True)
 
     def load_rows(self) -> None:
@@ -403,15 +353,3 @@ def resume_tune(folder: Path, evaluations: int | None = None) -> Tune:
         raise
     return tune
 
-
-def write_tune_results(folder: Path) -> tuple[dict, list[Path]]:
-    """evaluations.csv, tune_result.yaml and the tune figures, from tune.yaml and tune.db."""
-    import optuna
-
-    from cpgexp.studies.tune_report import write_results
-
-    plan = read_plan(folder)
-    optuna.logging.set_verbosity(optuna.logging.WARNING)
-    study = optuna.load_study(study_name=STUDY_NAME,
-                              storage=f"sqlite:///{(folder / DB_FILE).resolve()}")
-    return write_results(folder, study, plan.params, plan.fixed, plan.objective)

@@ -11,18 +11,22 @@ from pathlib import Path
 import pandas as pd
 from omegaconf import OmegaConf
 
-from cpgexp.studies.tune_space import Objective, Param
+from cpgexp.studies.tune_space import STUDY_NAME, Objective, Param, read_plan, storage_url
 
 EVALUATIONS_FILE = "evaluations.csv"
 RESULT_FILE = "tune_result.yaml"
+
+
+def finished_states():
+    from optuna.trial import TrialState
+
+    return (TrialState.COMPLETE, TrialState.PRUNED)
 
 
 def evaluations_table(study, params: list[Param], objective: Objective) -> pd.DataFrame:
     """One row per finished evaluation (complete or pruned), in the order they ran. `score` is
     the objective for complete ones and, for pruned ones, the best worst-cell rate that was
     still reachable when they stopped (an upper bound)."""
-    from cpgexp.studies.tune import finished_states
-
     rows = []
     for index, trial in enumerate(study.get_trials(deepcopy=False, states=finished_states())):
         attrs = trial.user_attrs.get("outcome", {})
@@ -129,3 +133,13 @@ def write_results(folder: Path, study, params: list[Param], fixed: list[str],
 
 def _count(value: object) -> int | None:
     return None if pd.isna(value) else int(value)
+
+
+def write_tune_results(folder: Path) -> tuple[dict, list[Path]]:
+    """evaluations.csv, tune_result.yaml and the tune figures, from tune.yaml and tune.db."""
+    import optuna
+
+    plan = read_plan(folder)
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    study = optuna.load_study(study_name=STUDY_NAME, storage=storage_url(folder))
+    return write_results(folder, study, plan.params, plan.fixed, plan.objective)

@@ -18,8 +18,12 @@ from omegaconf.errors import OmegaConfBaseException
 
 from cpgexp.config import ConfigError
 from cpgexp.resources import conf_dir
-from cpgexp.studies.grid import parse_overrides
+from cpgexp.results import read_folder_file
+from cpgexp.studies.grid import QUICK, parse_overrides
 
+TUNE_FILE = "tune.yaml"  # the plan of a tune folder
+DB_FILE = "tune.db"  # its Optuna study (SQLite)
+STUDY_NAME = "cpgexp-tune"
 FLOAT_DIGITS = 6  # significant digits of a sampled float in its override (and in the rows)
 
 
@@ -176,3 +180,47 @@ def check_free_keys(params: list[Param], objective: Objective) -> None:
     for param in params:
         if param.key in set_by_cells:
             raise ConfigError(f"{param.key}: set by the objective's cells; it cannot be free")
+
+
+@dataclass
+class Plan:
+    """Everything a tune needs to start or resume: saved as tune.yaml."""
+
+    fixed: list[str]
+    free: list[str]
+    objective: Objective
+    evaluations: int
+    seed: int
+
+    @property
+    def params(self) -> list[Param]:
+        return parse_space(self.free)[1]
+
+    def to_dict(self) -> dict:
+        return {"fixed": self.fixed, "free": self.free, "objective": self.objective.to_dict(),
+                "evaluations": self.evaluations, "seed": self.seed}
+
+
+def make_plan(overrides: list[str], objective: str | dict, evaluations: int, seed: int,
+              quick: bool = False) -> Plan:
+    """A validated plan: free ranges, fixed overrides and every cell checked by composing."""
+    if evaluations < 1:
+        raise ConfigError(f"--evaluations {evaluations}: must be at least 1")
+    fixed, params = parse_space(list(overrides))
+    fixed = (QUICK if quick else []) + fixed
+    goal = load_objective(objective)
+    check_free_keys(params, goal)
+    free = [o for o in overrides if o not in fixed]
+    return Plan(fixed, free, goal, evaluations, seed)
+
+
+def read_plan(folder: Path) -> Plan:
+    def parse(meta: dict) -> Plan:
+        return Plan(list(meta["fixed"]), list(meta["free"]), load_objective(meta["objective"]),
+                    int(meta["evaluations"]), int(meta["seed"]))
+
+    return read_folder_file(folder, TUNE_FILE, "tune", parse)
+
+
+def storage_url(folder: Path) -> str:
+    return f"sqlite:///{(folder / DB_FILE).resolve()}"
