@@ -349,7 +349,8 @@ def tune(overrides: Optional[list[str]] = OverridesArg,
 
     def shown(e: dict) -> None:
         rows[0] = 0
-        cells = " ".join(f"{name} {n}" for name, n in e["successes"].items())
+        cells = " ".join(f"{name} {n}/{e['ran'][name]}" for name, n in e["successes"].items()
+                         if e["ran"][name])  # cells a pruned evaluation never reached: left out
         console.print(f"#{e['number']:>3} {e['state']:<8} {' '.join(e['overrides'])}  "
                       f"score {_fmt(e['score'])}  [{cells}]", highlight=False, markup=False)
 

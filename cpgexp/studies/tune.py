@@ -284,6 +284,7 @@ class Tune:
                 frozen = study.trials[trial.number]
                 on_evaluation({"state": state, "number": done, "overrides": frozen.user_attrs["overrides"],
                                "successes": frozen.user_attrs["outcome"]["successes"],
+                               "ran": frozen.user_attrs["outcome"]["ran"],
                                "score": frozen.value})
 
     def requeue_interrupted(self, study) -> None:

@@ -34,9 +34,15 @@ def _label(ax, param: Param, labels: list | None, which: str) -> None:
         getattr(ax, f"set_{which}scale")("log")
 
 
-def history_figure(table: pd.DataFrame, target: float, path: Path) -> Path:
-    """Score per evaluation (pruned: the bound they stopped at) and the best so far."""
-    fig, ax = plt.subplots(figsize=(7, 3.6))
+def history_figure(table: pd.DataFrame, target: float, cells: int, path: Path) -> Path:
+    """Score per evaluation (pruned: the bound they stopped at) and the best so far; below,
+    how many cells reached the target."""
+    fig, (ax, below) = plt.subplots(2, 1, figsize=(7, 5.2), sharex=True, height_ratios=(3, 2))
+    below.bar(table["evaluation"], table["cells_met"], color=np.where(
+        table["target_met"], "C2", "grey"))
+    below.set_ylim(0, cells + 0.3)
+    below.set_ylabel("cells at target")
+    below.set_xlabel("evaluation")
     done = table["state"] == "complete"
     ax.plot(table.loc[done, "evaluation"], table.loc[done, "score"], "o", label="complete")
     ax.plot(table.loc[~done, "evaluation"], table.loc[~done, "score"], "x", color="grey",
@@ -44,7 +50,7 @@ def history_figure(table: pd.DataFrame, target: float, path: Path) -> Path:
     best = table["score"].where(done).cummax()
     ax.step(table["evaluation"], best, where="post", color="C1", label="best complete")
     ax.axhline(target, color="C2", ls="--", lw=1, label="target")
-    ax.set_xlabel("evaluation")
+    ax.set_ylim(-0.03, max(1.05, float(table["score"].max()) + 0.05))
     ax.set_ylabel("worst cell's success rate (+ secondary)")
     ax.legend(fontsize=8, loc="lower right")
     fig.tight_layout()
@@ -150,7 +156,7 @@ def draw_tune(folder: Path, table: pd.DataFrame, params: list[Param], objective:
     figures = folder / "figures"
     figures.mkdir(exist_ok=True)
     target = objective.target_successes / objective.trials
-    drawn = [history_figure(table, target, figures / "tune_history.png"),
+    drawn = [history_figure(table, target, len(objective.cells), figures / "tune_history.png"),
              slices_figure(table, params, target, figures / "tune_slices.png")]
     found = result.get("importances", {})
     if found:

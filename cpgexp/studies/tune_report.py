@@ -39,6 +39,8 @@ def evaluations_table(study, params: list[Param], objective: Objective) -> pd.Da
         for name, _ in objective.cells:
             row[f"successes:{name}"] = successes.get(name, math.nan)
             row[f"ran:{name}"] = ran.get(name, 0)
+        row["cells_met"] = sum(successes.get(name, 0) >= objective.target_successes
+                               for name, _ in objective.cells)
         rows.append(row)
     return pd.DataFrame(rows)
 
@@ -69,19 +71,21 @@ def region(table: pd.DataFrame, params: list[Param]) -> dict:
 
 
 def importances(table: pd.DataFrame, params: list[Param]) -> dict[str, float]:
-    """PED-ANOVA importances of the free parameters for the score (pruned evaluations count with
-    their bound); empty when the scores do not vary."""
+    """PED-ANOVA importances of the free parameters for `cells_met + score` (the cells that
+    reach the target, defined for pruned evaluations too, then the score); empty when it
+    does not vary."""
     import optuna
 
     if len(params) == 1:
         return {params[0].key: 1.0}
-    if len(table) < 3 or table["score"].nunique() < 2:
+    ranked = table["cells_met"] + table["score"].astype(float) if len(table) else table
+    if len(table) < 3 or ranked.nunique() < 2:
         return {}
     distributions = {p.key: p.distribution() for p in params}
     study = optuna.create_study(direction="maximize")
     study.add_trials([optuna.trial.create_trial(
         params={p.key: row[p.key] for p in params}, distributions=distributions,
-        value=float(row["score"])) for _, row in table.iterrows()])
+        value=float(value)) for (_, row), value in zip(table.iterrows(), ranked)])
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
         found = optuna.importance.get_param_importances(
@@ -90,12 +94,14 @@ def importances(table: pd.DataFrame, params: list[Param]) -> dict[str, float]:
 
 
 def best_row(table: pd.DataFrame) -> pd.Series | None:
-    """The highest-scoring point where the target holds, else the highest-scoring point."""
+    """The highest-scoring point where the target holds, else the point with the most cells
+    at the target (then the highest score)."""
     if table.empty:
         return None
     met = table[table["target_met"]]
-    pool = met if len(met) else table
-    return pool.loc[pool["score"].astype(float).idxmax()]
+    if len(met):
+        return met.loc[met["score"].astype(float).idxmax()]
+    return table.sort_values(["cells_met", "score"], ascending=False, kind="stable").iloc[0]
 
 
 def reproduce_lines(point: list[str], fixed: list[str], objective: Objective) -> list[str]:
@@ -123,6 +129,7 @@ def write_results(folder: Path, study, params: list[Param], fixed: list[str],
         point = [p.override(best[p.key]) for p in params]
         result["best"] = {"evaluation": int(best["evaluation"]), "state": best["state"],
                           "target_met": bool(best["target_met"]), "score": float(best["score"]),
+                          "cells_met": f"{int(best['cells_met'])}/{len(objective.cells)}",
                           "successes": {name: _count(best[f"successes:{name}"])
                                         for name, _ in objective.cells},
                           "overrides": " ".join(fixed + point),
