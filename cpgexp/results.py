@@ -174,6 +174,7 @@ def column_types(schema: Mapping[str, type] | type | None = None) -> dict[str, t
 # here is text); a row is checked against these on resume and read with them by report
 COLUMN_TYPES: dict[str, type] = {c: t for c, t in column_types(QuadrupedRow).items()
                                  if t is not str}
+ROW_TEXT_COLUMNS = frozenset(c for c, t in column_types(QuadrupedRow).items() if t is str)
 
 
 def cell_problem(text: str, kind: type) -> str | None:
@@ -291,6 +292,12 @@ def read_trials(path: Path) -> tuple["pd.DataFrame", str | None]:
             raise ResultsError(f"{path} line {row + 2}: {column}={given.iloc[row]!r} is "
                                f"{cell_problem(str(given.iloc[row]), kind)}; the table is corrupted")
         table[column] = typed
+    for column in header:  # a swept key (feedback.gain=0.12): numeric where every cell is
+        if column in COLUMN_TYPES or column in TEXT_COLUMNS or column in ROW_TEXT_COLUMNS:
+            continue
+        numbers = pd.to_numeric(table[column], errors="coerce")
+        if numbers.notna().any() and (numbers.notna() | table[column].isna()).all():
+            table[column] = numbers
     return table, note
 
 
