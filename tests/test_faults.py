@@ -289,11 +289,16 @@ def test_slurm_a_killed_driver_loses_nothing_and_resume_collects_and_completes(t
     out = tmp_path / "slurm-driver"
     study = start(["sweep", "--trials", "4", "--out", str(out), *SHORT, *SLURM_LOCAL],
                   start_new_session=True)
-    tasks = wait_for_tasks(study, 2)
+    end = time.time() + 60  # both tasks submitted (submitit's local cluster: one at a time)
+    while len(list((out / "slurm").glob("*_submitted.pkl"))) < 2 and time.time() < end:
+        time.sleep(0.05)
+    wait_for_tasks(study, 2)
     os.kill(study.pid, signal.SIGKILL)  # the tasks run on, as on a cluster
     study.wait()
-    psutil.wait_procs(tasks, timeout=240)
-    assert len(list((out / "rows").glob("*.json"))) == 4  # every task left its rows
+    end = time.time() + 240  # every task leaves its rows, however slowly the tasks start
+    while len(list((out / "rows").glob("*.json"))) < 4 and time.time() < end:
+        time.sleep(0.2)
+    assert len(list((out / "rows").glob("*.json"))) == 4
     result = runner.invoke(app, ["sweep", "--resume", str(out), *SLURM_LOCAL])
     assert result.exit_code == 0, result.output
     assert "4 trials (4 already done)" in result.output
