@@ -281,8 +281,9 @@ def test_slurm_a_killed_task_becomes_error_rows_and_the_study_goes_on(tmp_path):
     assert study.returncode == 0, err
     table = assert_complete(out, 4)
     lost = [r for r in table if r["status"] == "error"]
-    assert len(lost) == 2 and all("slurm task" in r["error"] for r in lost)
-    assert "2 trial(s) lost their worker process" in err
+    # the kill lands before the task's second trial ends (under load, perhaps after its first)
+    assert 1 <= len(lost) <= 2 and all("slurm task" in r["error"] for r in lost)
+    assert f"{len(lost)} trial(s) lost their worker process" in err
 
 
 def test_slurm_a_killed_driver_loses_nothing_and_resume_collects_and_completes(tmp_path):
