@@ -21,7 +21,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.signal import savgol_filter
 
 from cpgexp.cpg import period_from_zero_crossings
 
@@ -65,6 +64,8 @@ def smooth(values: np.ndarray, window: int = SMOOTH_WINDOW, order: int = SMOOTH_
     window = min(window, n if n % 2 else n - 1)
     if window <= order:
         return x.copy()
+    from scipy.signal import savgol_filter  # 0.6 s to import: kept off every command's start-up
+
     return savgol_filter(x, window, order, axis=0, mode="nearest")
 
 
