@@ -227,14 +227,13 @@ def compose_node(overrides: list[str] | tuple[str, ...] = ()) -> DictConfig:
     from hydra import compose as hydra_compose
     from hydra import initialize_config_dir
     from hydra.errors import HydraException
-    from omegaconf.errors import OmegaConfBaseException as OmegaError
 
     check_overrides(overrides)
     register_schemas()
     try:
         with initialize_config_dir(config_dir=str(conf_dir()), version_base="1.3"):
             return hydra_compose(config_name="config", overrides=list(overrides))
-    except (HydraException, OmegaError) as exc:
+    except (HydraException, OmegaConfBaseException) as exc:
         raise _composition_error(exc, list(overrides)) from None
 
 

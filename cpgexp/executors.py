@@ -152,12 +152,17 @@ def error_row(spec: dict, why: str) -> dict:
     return {**spec, "status": "error", "error": why, "success": False}
 
 
+def settings_of(executor: Executor | str) -> Executor:
+    """An executor's settings: given, or the defaults of the one named."""
+    return EXECUTORS[executor]() if isinstance(executor, str) else executor
+
+
 def run_trials(worker: Worker, specs: Sequence[dict], keys: Sequence[str], jobs: int,
                executor: Executor | str, folder: Path, failed: Failed = error_row,
                notice: Callable[[str], None] | None = None) -> Iterator[dict]:
     """Rows of `specs` (identified by `keys`) on the chosen executor, as they finish;
     `notice` hears of each trial run again because its worker died."""
-    settings = EXECUTORS[executor]() if isinstance(executor, str) else executor
+    settings = settings_of(executor)
     if isinstance(settings, LocalExecutor):
         return run_local(worker, specs, jobs, failed, settings, notice)
     return run_slurm(worker, specs, keys, failed, settings, folder, folder / ROWS_DIR)

@@ -172,9 +172,8 @@ def column_types(schema: Mapping[str, type] | type | None = None) -> dict[str, t
 
 # the type of every column that is not free text, from the typed row (a column not named
 # here is text); a row is checked against these on resume and read with them by report
-COLUMN_TYPES: dict[str, type] = {c: t for c, t in column_types(QuadrupedRow).items()
-                                 if t is not str}
-ROW_TEXT_COLUMNS = frozenset(c for c, t in column_types(QuadrupedRow).items() if t is str)
+ROW_TYPES: dict[str, type] = column_types(QuadrupedRow)
+COLUMN_TYPES: dict[str, type] = {c: t for c, t in ROW_TYPES.items() if t is not str}
 
 
 def cell_problem(text: str, kind: type) -> str | None:
@@ -293,7 +292,7 @@ def read_trials(path: Path) -> tuple["pd.DataFrame", str | None]:
                                f"{cell_problem(str(given.iloc[row]), kind)}; the table is corrupted")
         table[column] = typed
     for column in header:  # a swept key (feedback.gain=0.12): numeric where every cell is
-        if column in COLUMN_TYPES or column in TEXT_COLUMNS or column in ROW_TEXT_COLUMNS:
+        if column in ROW_TYPES or column in TEXT_COLUMNS:
             continue
         numbers = pd.to_numeric(table[column], errors="coerce")
         if numbers.notna().any() and (numbers.notna() | table[column].isna()).all():

@@ -20,8 +20,8 @@ from omegaconf import OmegaConf
 
 from cpgexp import __version__
 from cpgexp.config import ConfigError, ExperimentConfig, from_dict
-from cpgexp.executors import (EXECUTORS, ROWS_DIR, Executor, LocalExecutor, SlurmExecutor, run_local,
-                              run_trials)
+from cpgexp.executors import (ROWS_DIR, Executor, LocalExecutor, SlurmExecutor, run_local,
+                              run_trials, settings_of)
 from cpgexp.resources import resolve_path
 from cpgexp.results import (FolderLock, ResultsError, TrialTable, arrived_rows, check_new_folder,
                             columns_for, complete_trial_keys, git_commit, new_run_dir,
@@ -173,7 +173,7 @@ class Study:
         if not todo:
             return
         specs = [spec.as_dict() for spec in todo]
-        settings = EXECUTORS[executor]() if isinstance(executor, str) else executor
+        settings = settings_of(executor)
         if isinstance(settings, LocalExecutor):  # MuJoCo trials step in batches (quadruped.batch)
             done = run_local(run_spec_batch, spec_batches(specs, jobs), jobs, self._failed_batch,
                              settings, self.log)
